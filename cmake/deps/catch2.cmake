@@ -1,0 +1,5 @@
+if(TARGET Catch2::Catch2)
+  return()
+endif()
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// The exception family thrown by core/ (formats/ adds FormatError).
+/// core/ never prints or exits: it throws one of these, and tools/common maps them to exit codes.
+#include <stdexcept>
+#include <string>
+
+namespace morphkit {
+
+/// The caller's data violates a documented precondition (bad polygon, anchors out of order, ...).
+/// Tools map it to exit code 3 when it concerns an input file, 1 otherwise.
+class InvalidInput : public std::invalid_argument {
+public:
+  explicit InvalidInput(const std::string& what) : std::invalid_argument(what) {}
+};
+
+/// A numerical step failed (singular system, factorisation failure, iteration cap reached).
+class SolverError : public std::runtime_error {
+public:
+  explicit SolverError(const std::string& what) : std::runtime_error(what) {}
+};
+
+}  // namespace morphkit

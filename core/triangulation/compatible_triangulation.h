@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <functional>
+
+#include "core/triangulation/compatible_mesh.h"
+
+namespace morphkit {
+
+/// Options of compatible_triangulation(); each default is the documented CLI default.
+struct CompatibleTriangulationOptions {
+  /// Upper bound on Steiner points added by link paths and leaf refinement; exceeding it throws
+  /// SolverError (a guard against runaway recursion, far above what real inputs need).
+  int max_steiner = 100000;
+  /// Optional progress callback: fraction of input vertices already in finished leaves, in [0, 1].
+  std::function<void(double)> progress;
+};
+
+/// What compatible_triangulation() did, for reports.
+struct CompatibleTriangulationStats {
+  int common_diagonal_splits = 0;  ///< splits by a diagonal valid in both polygons (thesis eq. 3.1)
+  int link_path_splits = 0;        ///< splits by a link path (thesis 3.2, eq. 3.2)
+  int leaves = 0;                  ///< final sub-polygon pairs with one convex member
+  int link_path_steiner = 0;       ///< Steiner points on link paths
+  int interior_steiner = 0;        ///< Steiner points inside leaves, placed by mean value coordinates
+};
+
+/// Compatible triangulation of two simple polygons with corresponding vertices (thesis ch. 3,
+/// Algorithm 3.1): recursive split by the common valid diagonal maximising the smallest created
+/// angle (eq. 3.1), link paths when none exists (eq. 3.2), constrained Delaunay triangulation of the
+/// non-convex member of each final pair mapped onto the convex member with Floater's mean value
+/// coordinates (eqs. 3.3-3.6).
+/// @param[in] P  #N by 2 source polygon, simple, either orientation (see validate_polygon()).
+/// @param[in] Q  #N by 2 target polygon; row i corresponds to row i of P; same orientation as P.
+/// @return a mesh that passes check_compatible_mesh(); vertices 0..N-1 are P and Q's rows, every
+///   triangle counter-clockwise (for clockwise input the vertex order is kept and triangles are
+///   still emitted counter-clockwise).
+/// @throws InvalidInput if P or Q is not a simple polygon, the counts differ, or the orientations
+///   differ. @throws SolverError if the Steiner budget is exhausted or a linear solve fails.
+/// Swapping P and Q yields the same triangles and Steiner points (with source/target swapped).
+CompatibleMesh compatible_triangulation(const Points2& P, const Points2& Q,
+                                        const CompatibleTriangulationOptions& options = {},
+                                        CompatibleTriangulationStats* stats = nullptr);
+
+}  // namespace morphkit

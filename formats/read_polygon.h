@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <string>
+
+#include "core/geometry/polygon.h"
+
+namespace morphkit {
+
+/// How to turn a silhouette image into a polygon.
+struct SilhouetteOptions {
+  /// Douglas-Peucker tolerance in pixels for simplifying the traced contour (0 keeps every pixel
+  /// corner of the contour). Default 1.0.
+  double simplify_tolerance = 1.0;
+  /// Grey level above which a pixel is inside the shape (white shape on black). Default 127.
+  int threshold = 127;
+};
+
+/// A polygon read from a file, with where it came from.
+struct PolygonInput {
+  Points2 polygon;        ///< #P by 2, in the file's order (JSON) or counter-clockwise in the
+                          ///< image's pixel frame (x right, y down, pixel centres at integers)
+  std::string kind;       ///< "json" or "image"
+  int image_width = 0;    ///< for images: width in pixels
+  int image_height = 0;   ///< for images: height in pixels
+};
+
+/// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...]}`, see docs/formats.md) or from a
+/// silhouette image (.png, .gif, .pgm, .bmp...): the largest outer contour of the thresholded mask.
+/// The format is chosen by extension; "-" reads JSON from stdin.
+/// @throws FormatError naming the file and the problem (missing, not JSON, wrong field types,
+///   empty image, no shape in the image, ...). Geometric validity is NOT checked here
+///   (see validate_polygon()).
+PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& options = {});
+
+}  // namespace morphkit

@@ -1,0 +1,34 @@
+# One Catch2 executable per layer; every TEST_CASE is registered with CTest.
+# Test sources are globbed per folder so that adding a test file needs no edit here.
+add_library(morphkit_test_main OBJECT main.cpp)
+target_link_libraries(morphkit_test_main PUBLIC Catch2::Catch2)
+
+add_library(morphkit_testdata INTERFACE)
+target_compile_definitions(morphkit_testdata INTERFACE
+  MORPHKIT_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/testdata"
+  MORPHKIT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(morphkit_test_executable name)
+  cmake_parse_arguments(ARG "" "" "DIRS;LIBS" ${ARGN})
+  set(sources)
+  foreach(dir ${ARG_DIRS})
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_polygons.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE morphkit_test_main morphkit_testdata ${ARG_LIBS})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES ENVIRONMENT "MORPHKIT_BUILD_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+morphkit_test_executable(core_tests DIRS core LIBS morphkit::core)
+morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core)
+morphkit_test_executable(tools_tests DIRS tools LIBS morphkit_tools_common morphkit::formats morphkit::core)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,1 @@
+# tools_common and the executables (placeholder until tools/common lands).
