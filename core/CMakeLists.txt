@@ -5,6 +5,11 @@ add_library(morphkit_core STATIC
   triangulation/cdt_cgal.cpp
   triangulation/check_compatible_mesh.cpp
   triangulation/compatible_triangulation.cpp
+  triangulation/convex_pair_triangulation.cpp
+  triangulation/link_path.cpp
+  triangulation/mean_value_mapping.cpp
+  triangulation/optimal_pair_triangulation.cpp
+  triangulation/polygon_visibility.cpp
   triangulation/correspondence.cpp
   triangulation/mesh_quality.cpp
 )

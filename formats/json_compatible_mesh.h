@@ -12,20 +12,27 @@ namespace morphkit {
 struct MeshProvenance {
   std::string source_file;  ///< input the source polygon came from ("" = omit)
   std::string target_file;
-  std::string source_image; ///< when the source was a silhouette: the image path, so textures line up
+  /// when the source was a silhouette: the image path, so textures line up
+  std::string source_image;
   std::string target_image;
   int source_image_width = 0, source_image_height = 0;
   int target_image_width = 0, target_image_height = 0;
 };
 
 /// Writes the compatible-mesh JSON (docs/formats.md, "type": "compatible_mesh", "version": 1).
-/// Coordinates are printed with 17 significant digits (round-trip exact), keys in a fixed order.
+/// Coordinates are printed in shortest round-trip form (at most 17 significant digits, exact),
+/// keys in a fixed order, one vertex or triangle per line; provenance fields only when non-empty.
+/// @throws InvalidInput if the counts differ, a coordinate is non-finite or an index is out of
+///   range (a file this reader would refuse is never written).
 void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
                                 const MeshProvenance& provenance = {});
 
 /// Reads a compatible-mesh JSON. Checks types, version, counts and index ranges (not geometry:
 /// use check_compatible_mesh()).
-/// @param name file name used in error messages. @throws FormatError with the JSON path of the problem.
+/// @param name  file name used in error messages.
+/// @throws FormatError with the JSON path of the problem ("triangles[5][2]: integer 12 out of range
+///   [0, 11]"), e.g. wrong "type", "version" other than 1, missing field, wrong type, target and
+///   source vertex counts differing, num_input_vertices outside [3, #V], boundary shorter than 3.
 CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& name,
                                          MeshProvenance* provenance = nullptr);
 

@@ -1,1 +1,98 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/output_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "formats/format_error.h"
+
+namespace morphkit {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string errno_text() { return std::strerror(errno); }
+
+// Hidden, unique per process and call, and in the target folder so that rename() stays atomic.
+fs::path temporary_path_for(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+  std::string name = "." + target.filename().string() + ".tmp." + std::to_string(::getpid());
+  const unsigned n = counter++;
+  if (n > 0) name += "." + std::to_string(n);
+  return target.parent_path() / name;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
+  if (path == "-") {
+    write(std::cout);
+    std::cout.flush();
+    if (!std::cout) throw OutputError("<stdout>", "cannot write to standard output");
+    return;
+  }
+  if (path.empty()) throw OutputError(path, "empty output file name");
+  const fs::path target(path);
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) throw OutputError(path, "is a directory");
+  const fs::path temp = temporary_path_for(target);
+
+  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    throw OutputError(path, "cannot create temporary file " + temp.string() + ": " + errno_text());
+  }
+  try {
+    write(out);
+    out.flush();
+    if (!out) throw OutputError(path, "write failed: " + errno_text());
+    out.close();
+    if (!out) throw OutputError(path, "cannot close temporary file: " + errno_text());
+  } catch (...) {
+    out.close();
+    fs::remove(temp, ec);
+    throw;
+  }
+  if (std::rename(temp.c_str(), target.c_str()) != 0) {
+    const std::string reason = errno_text();
+    fs::remove(temp, ec);
+    throw OutputError(path, "cannot rename temporary file into place: " + reason);
+  }
+}
+
+void write_bytes_atomically(const std::string& path, const std::string& bytes) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  });
+}
+
+std::string read_text_file(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream text;
+    text << std::cin.rdbuf();
+    if (std::cin.bad()) throw FormatError("<stdin>", "cannot read standard input");
+    return text.str();
+  }
+  if (path.empty()) throw FormatError(path, "empty input file name");
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) {
+    throw FormatError(path, "cannot open: no such file");
+  }
+  if (status.type() == fs::file_type::directory) throw FormatError(path, "is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path, "cannot open: " + errno_text());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw FormatError(path, "read error: " + errno_text());
+  return text;
+}
+
+}  // namespace morphkit

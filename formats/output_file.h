@@ -12,7 +12,8 @@ namespace morphkit {
 /// file is removed, the old `path` (if any) is untouched, and the exception propagates.
 /// `path == "-"` writes to stdout directly.
 /// @throws OutputError if the temporary file cannot be created, written or renamed.
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 
 /// Same for binary content already in memory (PNG bytes, glTF buffers).
 void write_bytes_atomically(const std::string& path, const std::string& bytes);

@@ -8,8 +8,8 @@ namespace morphkit {
 
 /// How to turn a silhouette image into a polygon.
 struct SilhouetteOptions {
-  /// Douglas-Peucker tolerance in pixels for simplifying the traced contour (0 keeps every pixel
-  /// corner of the contour). Default 1.0.
+  /// Douglas-Peucker tolerance in pixels for simplifying the traced contour (0 keeps every
+  /// boundary pixel centre of the contour). Default 1.0.
   double simplify_tolerance = 1.0;
   /// Grey level above which a pixel is inside the shape (white shape on black). Default 127.
   int threshold = 127;
@@ -17,11 +17,12 @@ struct SilhouetteOptions {
 
 /// A polygon read from a file, with where it came from.
 struct PolygonInput {
-  Points2 polygon;        ///< #P by 2, in the file's order (JSON) or counter-clockwise in the
-                          ///< image's pixel frame (x right, y down, pixel centres at integers)
-  std::string kind;       ///< "json" or "image"
-  int image_width = 0;    ///< for images: width in pixels
-  int image_height = 0;   ///< for images: height in pixels
+  Points2 polygon;       ///< #P by 2, in the file's order (JSON), or for images in the pixel
+                         ///< frame (x right, y down, pixel centres at integers, origin at the
+                         ///< top-left pixel's centre) with signed_area2() > 0 on those numbers
+  std::string kind;      ///< "json" or "image"
+  int image_width = 0;   ///< for images: width in pixels
+  int image_height = 0;  ///< for images: height in pixels
 };
 
 /// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...]}`, see docs/formats.md) or from a

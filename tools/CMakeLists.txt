@@ -1,1 +1,17 @@
-# tools_common and the executables (placeholder until tools/common lands).
+# tools_common and one executable per tools/<tool>/main.cpp (kebab-case names), all in <build>/bin.
+add_subdirectory(common)
+
+# morphkit_add_tool(<name>): tools/<name>/main.cpp linked with morphkit_tools_common.
+function(morphkit_add_tool name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/main.cpp)
+  target_link_libraries(${name} PRIVATE morphkit_tools_common)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()
+
+file(GLOB tool_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
+foreach(main ${tool_mains})
+  get_filename_component(dir ${main} DIRECTORY)
+  get_filename_component(tool ${dir} NAME)
+  morphkit_add_tool(${tool})
+endforeach()

@@ -1,1 +1,93 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// The only translation unit that includes CGAL (GPL-3.0-or-later).
+#include "core/triangulation/cdt_cgal.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <array>
+#include <list>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace morphkit {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+using FaceInfoBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;
+using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, FaceInfoBase>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+
+// Marks each face with its nesting depth: 0 outside, 1 inside the polygon (odd = inside).
+void mark_domains(Cdt& cdt) {
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::list<Cdt::Face_handle> queue{cdt.infinite_face()};
+  int level = 0;
+  std::list<Cdt::Edge> border;
+  while (!queue.empty()) {
+    while (!queue.empty()) {
+      Cdt::Face_handle f = queue.front();
+      queue.pop_front();
+      if (f->info() != -1) continue;
+      f->info() = level;
+      for (int i = 0; i < 3; ++i) {
+        Cdt::Face_handle n = f->neighbor(i);
+        if (n->info() != -1) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, i)))
+          border.emplace_back(f, i);
+        else
+          queue.push_back(n);
+      }
+    }
+    ++level;
+    for (const Cdt::Edge& e : border) {
+      Cdt::Face_handle n = e.first->neighbor(e.second);
+      if (n->info() == -1) queue.push_back(n);
+    }
+    border.clear();
+  }
+}
+
+}  // namespace
+
+Triangles cdt_polygon(const Points2& V) {
+  const int n = static_cast<int>(V.rows());
+  if (n < 3) throw InvalidInput("cdt_polygon: polygon has fewer than 3 vertices");
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> handles(n);
+  for (int i = 0; i < n; ++i) {
+    handles[i] = cdt.insert(Kernel::Point_2(V(i, 0), V(i, 1)));
+    handles[i]->info() = i;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (handles[i]->info() != i)
+      throw InvalidInput("cdt_polygon: repeated vertex " + std::to_string(i));
+  }
+  try {
+    for (int i = 0; i < n; ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % n]);
+  } catch (const std::exception&) {
+    throw InvalidInput("cdt_polygon: polygon edges intersect");
+  }
+  if (static_cast<int>(cdt.number_of_vertices()) != n)
+    throw InvalidInput("cdt_polygon: polygon edges pass through other vertices");
+  mark_domains(cdt);
+  std::vector<std::array<int, 3>> faces;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info() % 2 != 1) continue;
+    faces.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  }
+  if (static_cast<int>(faces.size()) != n - 2)
+    throw InvalidInput("cdt_polygon: polygon is not simple");
+  Triangles F(faces.size(), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+    for (int k = 0; k < 3; ++k) F(i, k) = faces[i][k];
+  return F;
+}
+
+}  // namespace morphkit

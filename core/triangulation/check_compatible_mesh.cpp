@@ -1,1 +1,229 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/triangulation/check_compatible_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <locale>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/geometry/validate_polygon.h"
+
+namespace morphkit {
+namespace {
+
+using std::to_string;
+
+MeshValidity fail(std::string problem) { return {false, std::move(problem)}; }
+
+std::string edge_name(int a, int b) { return to_string(a) + "-" + to_string(b); }
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// Twice the signed area of triangle f in V, in double precision.
+double triangle_area2(const Points2& V, const Triangles& F, int f) {
+  const auto a = V.row(F(f, 0));
+  const auto b = V.row(F(f, 1));
+  const auto c = V.row(F(f, 2));
+  return (b(0) - a(0)) * (c(1) - a(1)) - (b(1) - a(1)) * (c(0) - a(0));
+}
+
+// Is `loop` equal to `ref` up to a cyclic rotation?
+bool same_cycle(const std::vector<int>& loop, const std::vector<int>& ref) {
+  if (loop.size() != ref.size()) return false;
+  if (ref.empty()) return true;
+  const auto start = std::find(loop.begin(), loop.end(), ref[0]);
+  if (start == loop.end()) return false;
+  const std::size_t s = static_cast<std::size_t>(start - loop.begin());
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    if (loop[(s + k) % loop.size()] != ref[k]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
+  const Points2& S = mesh.source;
+  const Points2& T = mesh.target;
+  const Triangles& F = mesh.triangles;
+  const int nv = static_cast<int>(S.rows());
+  const int nf = static_cast<int>(F.rows());
+  const int n_in = mesh.num_input_vertices;
+
+  if (S.rows() != T.rows()) {
+    return fail("source has " + to_string(S.rows()) + " vertices but target has " +
+                to_string(T.rows()));
+  }
+  if (n_in < 3 || n_in > nv) {
+    return fail("num_input_vertices is " + to_string(n_in) + " (need 3.." + to_string(nv) + ")");
+  }
+  for (int i = 0; i < nv; ++i) {
+    for (const Points2* V : {&S, &T}) {
+      if (!std::isfinite((*V)(i, 0)) || !std::isfinite((*V)(i, 1))) {
+        return fail(std::string(V == &S ? "source" : "target") + " vertex " + to_string(i) +
+                    " has a non-finite coordinate");
+      }
+    }
+  }
+  if (nf == 0) return fail("mesh has no triangles");
+
+  std::vector<char> used(nv, 0);
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = F(f, k);
+      if (v < 0 || v >= nv) {
+        return fail("triangle " + to_string(f) + " has vertex index " + to_string(v) +
+                    " out of range [0, " + to_string(nv) + ")");
+      }
+      used[v] = 1;
+    }
+    if (F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2)) {
+      return fail("triangle " + to_string(f) + " repeats a vertex (" + to_string(F(f, 0)) + ", " +
+                  to_string(F(f, 1)) + ", " + to_string(F(f, 2)) + ")");
+    }
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (!used[v]) return fail("vertex " + to_string(v) + " is not used by any triangle");
+  }
+  for (int f = 0; f < nf; ++f) {
+    for (const Points2* V : {&S, &T}) {
+      const double a2 = triangle_area2(*V, F, f);
+      if (!(a2 > 0.0)) {
+        return fail("triangle " + to_string(f) + " has non-positive signed area in " +
+                    (V == &S ? "source" : "target") + " (2A = " + fmt(a2) + ")");
+      }
+    }
+  }
+
+  // Directed edges (from, to, triangle), sorted by undirected key so that uses of one edge group.
+  std::vector<std::tuple<int, int, int, int, int>> uses;  // lo, hi, from, to, triangle
+  uses.reserve(3 * static_cast<std::size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k);
+      const int b = F(f, (k + 1) % 3);
+      uses.emplace_back(std::min(a, b), std::max(a, b), a, b, f);
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  std::vector<int> boundary_next(nv, -1);
+  int num_edges = 0;
+  int num_boundary_edges = 0;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && std::get<0>(uses[j]) == std::get<0>(uses[i]) &&
+           std::get<1>(uses[j]) == std::get<1>(uses[i])) {
+      ++j;
+    }
+    const auto& [lo, hi, from, to, f0] = uses[i];
+    ++num_edges;
+    if (j - i > 2) {
+      return fail("edge " + edge_name(lo, hi) + " is shared by " + to_string(j - i) +
+                  " triangles (non-manifold)");
+    }
+    if (j - i == 2) {
+      if (std::get<2>(uses[i + 1]) == from) {
+        return fail("edge " + edge_name(from, to) + " is used in the same direction by triangles " +
+                    to_string(f0) + " and " + to_string(std::get<4>(uses[i + 1])) +
+                    " (duplicate or inconsistently oriented triangles)");
+      }
+    } else {
+      if (boundary_next[from] != -1) {
+        return fail("vertex " + to_string(from) +
+                    " starts two boundary edges (the boundary is not one simple loop)");
+      }
+      boundary_next[from] = to;
+      ++num_boundary_edges;
+    }
+    i = j;
+  }
+
+  int start = -1;
+  for (int v = 0; v < nv && start < 0; ++v) {
+    if (boundary_next[v] != -1) start = v;
+  }
+  if (start < 0) return fail("mesh has no boundary edge (closed surface)");
+  std::vector<int> loop;
+  for (int v = start;;) {
+    loop.push_back(v);
+    v = boundary_next[v];
+    if (v == start) break;
+    if (v < 0 || static_cast<int>(loop.size()) > num_boundary_edges) {
+      return fail("boundary edges do not close into a loop");
+    }
+  }
+  if (static_cast<int>(loop.size()) != num_boundary_edges) {
+    return fail("boundary has more than one loop (" + to_string(loop.size()) + " of " +
+                to_string(num_boundary_edges) +
+                " boundary edges in the first): a hole or a "
+                "disconnected piece");
+  }
+  const int euler = nv - num_edges + nf;
+  if (euler != 1) {
+    return fail("Euler characteristic V - E + F = " + to_string(nv) + " - " + to_string(num_edges) +
+                " + " + to_string(nf) + " = " + to_string(euler) + " (a disk has 1)");
+  }
+
+  // mesh.boundary is in input order: the counter-clockwise loop for counter-clockwise input,
+  // its reverse for clockwise input. Either way the input vertices must increase along it.
+  const std::vector<int>& ref = mesh.boundary;
+  std::vector<int> reversed(loop.rbegin(), loop.rend());
+  if (!same_cycle(loop, ref) && !same_cycle(reversed, ref)) {
+    return fail("mesh.boundary (" + to_string(ref.size()) +
+                " vertices) is not the boundary loop of the triangles (" + to_string(loop.size()) +
+                " vertices), in either direction");
+  }
+  int expected = 0;
+  const auto zero = std::find(ref.begin(), ref.end(), 0);
+  if (zero == ref.end()) return fail("input vertex 0 is not on the boundary");
+  std::vector<int> inputs;  // input vertices along mesh.boundary, from vertex 0
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const int v = ref[(static_cast<std::size_t>(zero - ref.begin()) + k) % ref.size()];
+    if (v < n_in) inputs.push_back(v);
+  }
+  bool decreasing = static_cast<int>(inputs.size()) == n_in;
+  for (int k = 1; k < n_in && decreasing; ++k) decreasing = inputs[k] == n_in - k;
+  if (decreasing) {
+    return fail(
+        "mesh.boundary lists the input vertices in decreasing order; it must keep input "
+        "order (for clockwise input: the reverse of the triangles' counter-clockwise loop)");
+  }
+  for (const int v : inputs) {
+    if (v != expected) {
+      return fail("input vertex " + to_string(v) + " found on the boundary where input vertex " +
+                  to_string(expected) + " was expected (input vertices must be in order)");
+    }
+    ++expected;
+  }
+  if (expected != n_in) {
+    return fail("input vertex " + to_string(expected) + " is not on the boundary");
+  }
+
+  // Positive triangles plus a simple boundary make each mesh an embedding of the disk.
+  for (const Points2* V : {&S, &T}) {
+    Points2 poly(static_cast<Eigen::Index>(ref.size()), 2);
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      poly.row(static_cast<Eigen::Index>(k)) =
+          V->row(ref[(static_cast<std::size_t>(zero - ref.begin()) + k) % ref.size()]);
+    }
+    try {
+      validate_polygon(poly, "boundary");
+    } catch (const std::exception& e) {
+      return fail(std::string(V == &S ? "source " : "target ") + e.what() +
+                  " (indices are positions along mesh.boundary from vertex 0)");
+    }
+  }
+  return {};
+}
+
+}  // namespace morphkit

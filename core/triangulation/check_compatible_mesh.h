@@ -12,13 +12,18 @@ struct MeshValidity {
   std::string problem;  ///< empty when ok
 };
 
-/// The `is_valid` check of a compatible triangulation. Verifies, in both meshes:
-/// equal vertex counts; finite coordinates; indices in range; every triangle with strictly positive
-/// signed area; every edge shared by at most two triangles, with opposite orientations (manifold,
-/// consistently oriented); one boundary loop equal (up to a cyclic start) to `mesh.boundary`;
-/// Euler characteristic 1 (a disk); every vertex used; boundary vertices 0..N-1 in increasing
-/// cyclic order; and the boundary loop traced as a simple polygon in each mesh.
-/// Never throws on a malformed mesh: it reports the problem.
+/// The `is_valid` check of a compatible triangulation. Verifies, in this order:
+/// equal vertex counts; 3 <= num_input_vertices <= #V; finite coordinates; at least one triangle;
+/// indices in range and distinct per triangle; every vertex used; every triangle with strictly
+/// positive signed area (double precision) in source and target; every edge shared by at most two
+/// triangles, with opposite orientations (manifold, consistently oriented); the edges used once
+/// forming one loop; Euler characteristic V - E + F = 1 (a disk); `mesh.boundary` equal to that
+/// loop up to a cyclic start, in either direction; input vertices 0..N-1 in increasing cyclic order
+/// along `mesh.boundary` (so for clockwise input, `mesh.boundary` is the reverse of the triangles'
+/// counter-clockwise loop); and that loop a simple polygon in each mesh (validate_polygon()), which
+/// with positive triangles makes each mesh an embedding of the disk.
+/// Never throws on a malformed mesh: it reports the first problem, one line, naming the triangle,
+/// edge or vertex and the mesh ("source"/"target") concerned.
 MeshValidity check_compatible_mesh(const CompatibleMesh& mesh);
 
 }  // namespace morphkit

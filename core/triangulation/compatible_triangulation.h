@@ -11,6 +11,11 @@ struct CompatibleTriangulationOptions {
   /// Upper bound on Steiner points added by link paths and leaf refinement; exceeding it throws
   /// SolverError (a guard against runaway recursion, far above what real inputs need).
   int max_steiner = 100000;
+  /// Sub-polygon pairs with at most this many vertices are first given the Steiner-free compatible
+  /// triangulation that maximises the smallest angle over both meshes, when one exists (exact
+  /// O(n^3) dynamic programme; an addition to the thesis, which splits greedily by eq. 3.1 and so
+  /// may need link paths where none are necessary). 0 runs the thesis's method alone.
+  int optimal_max_vertices = 200;
   /// Optional progress callback: fraction of input vertices already in finished leaves, in [0, 1].
   std::function<void(double)> progress;
 };
@@ -20,6 +25,7 @@ struct CompatibleTriangulationStats {
   int common_diagonal_splits = 0;  ///< splits by a diagonal valid in both polygons (thesis eq. 3.1)
   int link_path_splits = 0;        ///< splits by a link path (thesis 3.2, eq. 3.2)
   int leaves = 0;                  ///< final sub-polygon pairs with one convex member
+  int optimal_leaves = 0;          ///< final pairs solved without Steiner points by the dynamic programme
   int link_path_steiner = 0;       ///< Steiner points on link paths
   int interior_steiner = 0;        ///< Steiner points inside leaves, placed by mean value coordinates
 };
@@ -32,8 +38,8 @@ struct CompatibleTriangulationStats {
 /// @param[in] P  #N by 2 source polygon, simple, either orientation (see validate_polygon()).
 /// @param[in] Q  #N by 2 target polygon; row i corresponds to row i of P; same orientation as P.
 /// @return a mesh that passes check_compatible_mesh(); vertices 0..N-1 are P and Q's rows, every
-///   triangle counter-clockwise (for clockwise input the vertex order is kept and triangles are
-///   still emitted counter-clockwise).
+///   triangle counter-clockwise, `boundary` = 0..N-1 in input order (for clockwise input that is
+///   the reverse of the loop the counter-clockwise triangles run along).
 /// @throws InvalidInput if P or Q is not a simple polygon, the counts differ, or the orientations
 ///   differ. @throws SolverError if the Steiner budget is exhausted or a linear solve fails.
 /// Swapping P and Q yields the same triangles and Steiner points (with source/target swapped).

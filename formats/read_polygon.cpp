@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/read_polygon.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+#include "formats/format_error.h"
+#include "formats/json_polygon.h"
+#include "formats/output_file.h"
+#include "formats/silhouette.h"
+
+namespace morphkit {
+namespace {
+
+const char* const kImageExtensions[] = {".png", ".gif", ".pgm",  ".pbm", ".ppm",  ".pnm", ".bmp",
+                                        ".dib", ".jpg", ".jpeg", ".tif", ".tiff", ".webp"};
+
+std::string lowercase_extension(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& options) {
+  const std::string ext = lowercase_extension(path);
+  if (path == "-" || ext == ".json") {
+    std::istringstream text(read_text_file(path));
+    PolygonInput input;
+    input.polygon = read_polygon_json(text, path == "-" ? "<stdin>" : path);
+    input.kind = "json";
+    return input;
+  }
+  if (std::find(std::begin(kImageExtensions), std::end(kImageExtensions), ext) !=
+      std::end(kImageExtensions)) {
+    return read_silhouette(path, options);
+  }
+  throw FormatError(path, (ext.empty() ? "no file extension" : "unknown file type '" + ext + "'") +
+                              " (expected .json or an image: .png, .gif, .pgm, .bmp, .jpg, .tif)");
+}
+
+}  // namespace morphkit

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <string>
+
+#include "formats/grey_image.h"
+#include "formats/read_polygon.h"
+
+namespace morphkit {
+
+/// Traces the silhouette polygon of a grey image: pixels with grey level > options.threshold form
+/// the mask; the outer contour of largest area is traced through boundary pixel centres
+/// (cv::findContours, RETR_EXTERNAL, CHAIN_APPROX_NONE) and cleaned so that it is a simple polygon:
+/// no repeated consecutive vertex, no zero-width spike (a 1-pixel-wide hair), and where the contour
+/// visits a pixel twice (a 1-pixel bridge, or parts touching diagonally) only the larger of the two
+/// loops is kept. It is then simplified by Douglas-Peucker with options.simplify_tolerance (0 keeps
+/// every pixel centre), dropping vertices collinear with their neighbours; should that make the
+/// polygon self-intersect, the tolerance is halved until it does not (below 1/4 pixel only the
+/// collinear vertices are dropped).
+/// @return #P by 2 integer pixel coordinates (x right, y down, origin at the centre of the top-left
+///   pixel), ordered so that signed_area2() computed on these raw (x, y) numbers is POSITIVE
+///   (counter-clockwise in the mathematical sense; it looks clockwise on a y-down screen),
+///   starting at the top-most, then left-most vertex.
+/// @param name  file name used in error messages.
+/// @throws FormatError for an empty image, no foreground pixel, or a largest shape that leaves
+///   fewer than 3 vertices. @throws InvalidInput for a negative tolerance or threshold not in
+///   0..255.
+Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& options,
+                         const std::string& name);
+
+/// Reads an image file (anything OpenCV's imgcodecs decodes: PNG, PGM/PPM, BMP, JPEG, TIFF...;
+/// and GIF through decode_gif()) as grey levels and traces it with trace_silhouette().
+/// @throws FormatError if the file is missing, cannot be decoded, or holds no usable shape.
+PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options);
+
+}  // namespace morphkit

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Draws the project's own silhouettes into testdata/silhouettes/ (standard library only).
+
+White shape on black, like the Kimia database: human.png and airplane.png (128x128, the demo pair),
+blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests).
+Re-running it rewrites the same bytes.
+"""
+import math
+import os
+import struct
+import sys
+import zlib
+
+
+def capsule(x, y, ax, ay, bx, by, r):
+    """True if (x, y) is within r of the segment (ax, ay)-(bx, by)."""
+    dx, dy = bx - ax, by - ay
+    t = max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+    return (x - ax - t * dx) ** 2 + (y - ay - t * dy) ** 2 <= r * r
+
+
+def ellipse(x, y, cx, cy, rx, ry):
+    return ((x - cx) / rx) ** 2 + ((y - cy) / ry) ** 2 <= 1.0
+
+
+def in_polygon(x, y, poly):
+    inside = False
+    for i in range(len(poly)):
+        (ax, ay), (bx, by) = poly[i], poly[(i + 1) % len(poly)]
+        if (ay > y) != (by > y) and x < ax + (y - ay) * (bx - ax) / (by - ay):
+            inside = not inside
+    return inside
+
+
+def human(x, y):
+    return (ellipse(x, y, 64, 18, 9, 10)                 # head
+            or capsule(x, y, 64, 26, 64, 32, 4)          # neck
+            or ellipse(x, y, 64, 50, 13, 20)             # torso
+            or capsule(x, y, 54, 36, 34, 64, 4.5)        # left arm
+            or capsule(x, y, 74, 36, 94, 64, 4.5)        # right arm
+            or capsule(x, y, 58, 64, 50, 116, 5.5)       # left leg
+            or capsule(x, y, 70, 64, 78, 116, 5.5))      # right leg
+
+
+WING = [(58, 54), (70, 54), (120, 74), (120, 82), (70, 72), (58, 72), (8, 82), (8, 74)]
+TAIL = [(60, 100), (68, 100), (90, 112), (90, 117), (68, 112), (60, 112), (38, 117), (38, 112)]
+
+
+def airplane(x, y):
+    return (ellipse(x, y, 64, 64, 7, 56)
+            or in_polygon(x, y, WING)
+            or in_polygon(x, y, TAIL))
+
+
+def blob(x, y):
+    return ellipse(x, y, 15.5, 16.5, 11, 8) or ellipse(x, y, 20, 9, 5, 5)
+
+
+def cross(x, y):
+    return abs(x - 15.5) <= 4 and 3 <= y <= 28 or abs(y - 15.5) <= 4 and 3 <= x <= 28
+
+
+def raster(shape, size):
+    """8-bit rows; a pixel is white when its centre is inside the shape."""
+    return [bytes(255 if shape(x + 0.5, y + 0.5) else 0 for x in range(size)) for y in range(size)]
+
+
+def write_png(path, rows):
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
+    height, width = len(rows), len(rows[0])
+    raw = b"".join(b"\x00" + row for row in rows)
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n")
+        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)))
+        f.write(chunk(b"IDAT", zlib.compress(raw, 9)))
+        f.write(chunk(b"IEND", b""))
+
+
+def write_plain_pgm(path, rows):
+    with open(path, "w", encoding="ascii", newline="\n") as f:
+        f.write(f"P2\n# morphkit test silhouette, made by scripts/make-silhouettes.py\n")
+        f.write(f"{len(rows[0])} {len(rows)}\n255\n")
+        for row in rows:
+            f.write(" ".join(str(v) for v in row) + "\n")
+
+
+def main():
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    out = os.path.join(root, "testdata", "silhouettes")
+    os.makedirs(out, exist_ok=True)
+    write_png(os.path.join(out, "human.png"), raster(human, 128))
+    write_png(os.path.join(out, "airplane.png"), raster(airplane, 128))
+    write_plain_pgm(os.path.join(out, "blob.pgm"), raster(blob, 32))
+    write_plain_pgm(os.path.join(out, "cross.pgm"), raster(cross, 32))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Installs the Debian packages morphkit needs (only the missing ones), configures build/ once and
+# builds everything. Idempotent: with everything in place it takes seconds. Works from any folder.
+# MORPHKIT_BUILD_DIR (default build) names the build folder for this and the other scripts.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build="${MORPHKIT_BUILD_DIR:-build}"
+
+packages=(cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev
+  libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev
+  libopencv-imgcodecs-dev libbenchmark-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} > 0)); then
+  echo "setup: installing ${missing[*]}"
+  sudo=()
+  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+    --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+log="$build/setup.log"
+if [[ ! -f "$build/CMakeCache.txt" ]]; then
+  echo "setup: configuring $build/"
+  mkdir -p "$build"
+  if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log" 2>&1; then
+    tail -n 40 "$log"
+    echo "setup: cmake configuration failed (full log: $log)" >&2
+    exit 1
+  fi
+fi
+
+echo "setup: building in $build/ (log: $log)"
+if ! cmake --build "$build" -j"$(nproc)" >"$log" 2>&1; then
+  grep -E -A3 'error|Error' "$log" | head -n 60 || tail -n 40 "$log"
+  echo "setup: build failed (full log: $log)" >&2
+  exit 1
+fi

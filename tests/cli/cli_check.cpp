@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// cli-check: the reader side of the CLI tests (tests/cli/run_tool.cmake). Exit 0 when the file
+// is what the test expects, 1 with one line on stderr otherwise.
+//   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
+//   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text)
+//   cli-check obj FILE --mesh MESH.json [--side source|target]
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/triangulation/check_compatible_mesh.h"
+#include "formats/json_compatible_mesh.h"
+#include "formats/read_polygon.h"
+
+namespace {
+
+struct Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void expect(bool ok, const std::string& what) {
+  if (!ok) throw Failure(what);
+}
+
+void check_rows(const morphkit::Points2& mesh, const std::string& polygon_file) {
+  const morphkit::Points2 P = morphkit::read_polygon(polygon_file).polygon;
+  expect(mesh.rows() >= P.rows(), "mesh has fewer vertices than " + polygon_file);
+  expect(mesh.topRows(P.rows()) == P, "mesh rows 0..N-1 differ from " + polygon_file);
+}
+
+void check_report(const std::string& file, const std::vector<std::string>& keys) {
+  std::ifstream in(file);
+  expect(bool(in), file + ": cannot open");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  for (const std::string& key_value : keys) {
+    const auto eq = key_value.find('=');
+    const std::string key = key_value.substr(0, eq);
+    std::string path = "/" + key;
+    for (char& c : path) c = c == '.' ? '/' : c;
+    expect(report.contains(nlohmann::json::json_pointer(path)), file + ": no key " + key);
+    if (eq == std::string::npos) continue;
+    const nlohmann::json want = nlohmann::json::parse(key_value.substr(eq + 1));
+    const nlohmann::json& got = report.at(nlohmann::json::json_pointer(path));
+    expect(got == want, file + ": " + key + " is " + got.dump() + ", expected " + want.dump());
+  }
+}
+
+morphkit::CompatibleMesh read_valid_mesh(const std::string& file) {
+  std::ifstream in(file);
+  expect(bool(in), file + ": cannot open");
+  morphkit::CompatibleMesh mesh = morphkit::read_compatible_mesh_json(in, file);
+  const morphkit::MeshValidity validity = morphkit::check_compatible_mesh(mesh);
+  expect(validity.ok, file + ": invalid mesh: " + validity.problem);
+  return mesh;
+}
+
+void check_mesh(const std::string& file, int input_vertices, const std::string& source,
+                const std::string& target, int min_steiner) {
+  const morphkit::CompatibleMesh mesh = read_valid_mesh(file);
+  if (input_vertices >= 0) {
+    expect(mesh.num_input_vertices == input_vertices,
+           "num_input_vertices is " + std::to_string(mesh.num_input_vertices) + ", expected " +
+               std::to_string(input_vertices));
+  }
+  if (!source.empty()) check_rows(mesh.source, source);
+  if (!target.empty()) check_rows(mesh.target, target);
+  const int steiner = static_cast<int>(mesh.source.rows()) - mesh.num_input_vertices;
+  expect(steiner >= min_steiner, "only " + std::to_string(steiner) + " Steiner points");
+}
+
+// The OBJ must hold exactly the mesh's `side` vertices (z = 0) and its triangles.
+void check_obj(const std::string& file, const std::string& mesh_file, const std::string& side) {
+  const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);
+  const morphkit::Points2& V = side == "target" ? mesh.target : mesh.source;
+  std::ifstream in(file);
+  expect(bool(in), file + ": cannot open");
+  Eigen::Index v = 0, f = 0;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "v") {
+      double x = 0, y = 0, z = 1;
+      expect(bool(s >> x >> y >> z) && z == 0.0, file + ": bad vertex line: " + line);
+      expect(v < V.rows() && x == V(v, 0) && y == V(v, 1), file + ": vertex differs: " + line);
+      ++v;
+    } else if (tag == "f") {
+      for (int k = 0; k < 3; ++k) {
+        int index = 0;
+        expect(bool(s >> index), file + ": bad face line: " + line);
+        expect(f < mesh.triangles.rows() && index == mesh.triangles(f, k) + 1,
+               file + ": face differs from the mesh: " + line);
+      }
+      ++f;
+    }
+  }
+  expect(v == V.rows(),
+         file + ": " + std::to_string(v) + " vertices, the mesh has " + std::to_string(V.rows()));
+  expect(f == mesh.triangles.rows(), file + ": " + std::to_string(f) + " faces, the mesh has " +
+                                         std::to_string(mesh.triangles.rows()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Checks the outputs of morphkit tools for the CLI tests", "cli-check");
+  app.require_subcommand(1);
+  std::string file, source, target;
+  std::string mesh_file, side = "source";
+  int input_vertices = -1, min_steiner = 0;
+  std::vector<std::string> keys;
+  CLI::App* mesh = app.add_subcommand("mesh", "A compatible-mesh JSON that must be valid");
+  mesh->add_option("FILE", file)->required();
+  mesh->add_option("--input-vertices", input_vertices);
+  mesh->add_option("--source", source, "polygon JSON equal to the first source rows");
+  mesh->add_option("--target", target, "polygon JSON equal to the first target rows");
+  mesh->add_option("--min-steiner", min_steiner);
+  CLI::App* report = app.add_subcommand("report", "A report JSON with the given keys");
+  report->add_option("FILE", file)->required();
+  report->add_option("KEYS", keys);
+  CLI::App* obj = app.add_subcommand("obj", "A Wavefront OBJ triangle mesh");
+  obj->add_option("FILE", file)->required();
+  obj->add_option("--mesh", mesh_file, "the compatible-mesh JSON written with it")->required();
+  obj->add_option("--side", side)->check(CLI::IsMember({"source", "target"}));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
+    if (report->parsed()) check_report(file, keys);
+    if (obj->parsed()) check_obj(file, mesh_file, side);
+  } catch (const std::exception& e) {
+    std::cerr << "cli-check: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,122 @@
+# CLI tests of ct-triangulate (docs/man/ct-triangulate.md), included by tests/cli/CMakeLists.txt.
+set(P @DATA@/polygons)
+set(B @DATA@/ct-triangulate)
+set(S @DATA@/silhouettes)
+set(ct ct-triangulate)
+
+# --- help and version
+cli_test(${ct} "help prints usage on stdout" ARGS --help STDOUT_REGEX "SOURCE.*TARGET.*--vertices")
+cli_test(${ct} "version" ARGS --version STDOUT_REGEX "^ct-triangulate \\(morphkit\\) 0\\.1\\.0\n$")
+
+# --- valid inputs
+cli_test(${ct} "square vs square-ish, identity"
+  ARGS ${P}/square.json ${P}/quad.json -o @OUT@/mesh.json STDOUT empty
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 4 --source ${P}/square.json --target ${P}/quad.json)
+cli_test(${ct} "mesh goes to stdout by default"
+  ARGS ${P}/square.json ${P}/quad.json STDOUT nonempty
+  CHECK1 mesh @STDOUT@ --input-vertices 4)
+cli_test(${ct} "source from stdin" STDIN ${P}/square.json
+  ARGS - ${P}/quad.json -o @OUT@/mesh.json
+  CHECK1 mesh @OUT@/mesh.json --source ${P}/square.json --target ${P}/quad.json)
+cli_test(${ct} "clockwise input"
+  ARGS ${P}/square_cw.json ${P}/quad_cw.json -o @OUT@/mesh.json
+  CHECK1 mesh @OUT@/mesh.json --source ${P}/square_cw.json --target ${P}/quad_cw.json)
+cli_test(${ct} "non-convex pair, reflex vertices apart"
+  ARGS ${P}/l_shape.json ${P}/notched.json -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 6 --source ${P}/l_shape.json
+  CHECK2 report @OUT@/report.json "correspondence.method=\"identity\"" valid=true)
+cli_test(${ct} "comb vs star, with --check"
+  ARGS ${P}/comb.json ${P}/star.json --check -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 12 --source ${P}/comb.json --target ${P}/star.json
+  CHECK2 report @OUT@/report.json tool=\"ct-triangulate\" vertices steiner_points triangles
+         source.min_angle source.pct_le_10 source.pct_le_15 source.pct_le_20 target.min_angle
+         target.pct_le_10 target.pct_le_15 target.pct_le_20 mean_edge_deformation
+         stats.common_diagonal_splits stats.link_path_splits stats.leaves stats.optimal_leaves stats.link_path_steiner
+         stats.interior_steiner seconds)
+cli_test(${ct} "unequal counts use automatic correspondence"
+  ARGS ${P}/square.json ${P}/hexagon.json -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 6
+  CHECK2 report @OUT@/report.json "correspondence.method=\"automatic\"" correspondence.vertices=6)
+cli_test(${ct} "--vertices resamples equal counts"
+  ARGS ${P}/comb.json ${P}/star.json --vertices 30 -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 30
+  CHECK2 report @OUT@/report.json "correspondence.method=\"automatic\"")
+cli_test(${ct} "anchors"
+  ARGS ${P}/square.json ${P}/hexagon.json --anchors ${B}/anchors_square_hexagon.json --vertices 12
+       -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 12
+  CHECK2 report @OUT@/report.json "correspondence.method=\"anchors\"")
+cli_test(${ct} "silhouette images (PGM)"
+  ARGS ${S}/blob.pgm ${S}/cross.pgm -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json
+  CHECK2 report @OUT@/report.json valid=true)
+cli_test(${ct} "silhouette images (PNG) with every output"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 64 -o @OUT@/mesh.json --obj @OUT@/m
+       --report @OUT@/report.json --picture @OUT@/meshes.png
+  FILES @OUT@/mesh.json @OUT@/m_source.obj @OUT@/m_target.obj @OUT@/report.json @OUT@/meshes.png
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 64
+  CHECK2 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json --side source
+  CHECK3 obj @OUT@/m_target.obj --mesh @OUT@/mesh.json --side target
+  CHECK4 report @OUT@/report.json correspondence.vertices=64)
+cli_test(${ct} "--obj PREFIX ending in / names the files source.obj and target.obj"
+  ARGS ${P}/square.json ${P}/quad.json -o @OUT@/mesh.json --obj @OUT@/
+  FILES @OUT@/source.obj @OUT@/target.obj
+  CHECK1 obj @OUT@/target.obj --mesh @OUT@/mesh.json --side target)
+cli_test(${ct} "deterministic: identical bytes on a second run"
+  ARGS ${P}/comb.json ${P}/hexagon.json --vertices 20 --obj @OUT@/m
+  REPEAT @STDOUT@ @OUT@/m_source.obj @OUT@/m_target.obj)
+cli_test(${ct} "deterministic: images"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 48 -o @OUT@/mesh.json
+  REPEAT @OUT@/mesh.json)
+cli_test(${ct} "-v explains on stderr, not stdout"
+  ARGS ${P}/square.json ${P}/hexagon.json -v -o @OUT@/mesh.json
+  STDERR any STDERR_REGEX "ct-triangulate: .*automatic" STDOUT empty)
+
+# --- bad input: exit 3, one line naming the file, no output file
+foreach(bad two_vertices bowtie repeated_vertex zero_area malformed wrong_type)
+  cli_test(${ct} "bad source: ${bad}" RC 3 OUT_EMPTY
+    ARGS ${B}/${bad}.json ${P}/quad.json -o @OUT@/mesh.json --report @OUT@/report.json
+    STDERR_REGEX "${bad}\\.json")
+endforeach()
+cli_test(${ct} "bad target: bowtie" RC 3 OUT_EMPTY
+  ARGS ${P}/square.json ${B}/bowtie.json -o @OUT@/mesh.json STDERR_REGEX "bowtie\\.json")
+cli_test(${ct} "missing file" RC 3 OUT_EMPTY
+  ARGS ${P}/square.json ${P}/no_such_file.json -o @OUT@/mesh.json STDERR_REGEX "no_such_file\\.json")
+cli_test(${ct} "missing anchors file" RC 3 OUT_EMPTY
+  ARGS ${P}/square.json ${P}/quad.json --anchors ${B}/no_such_anchors.json -o @OUT@/mesh.json
+  STDERR_REGEX "no_such_anchors\\.json")
+foreach(bad out_of_range out_of_order malformed)
+  cli_test(${ct} "anchors ${bad}" RC 3 OUT_EMPTY
+    ARGS ${P}/square.json ${P}/quad.json --anchors ${B}/anchors_${bad}.json -o @OUT@/mesh.json
+    STDERR_REGEX "anchors_${bad}\\.json")
+endforeach()
+foreach(bad empty.png not_an_image.png black.pgm)
+  cli_test(${ct} "bad image: ${bad}" RC 3 OUT_EMPTY
+    ARGS ${B}/${bad} ${S}/cross.pgm -o @OUT@/mesh.json STDERR_REGEX "${bad}")
+endforeach()
+cli_test(${ct} "opposite orientations without resampling" RC 3 OUT_EMPTY
+  ARGS ${P}/square.json ${P}/quad_cw.json -o @OUT@/mesh.json STDERR_REGEX "quad_cw\\.json.*hint")
+
+# --- usage errors: exit 2
+cli_test(${ct} "usage: no arguments" RC 2 STDERR_REGEX "hint: see 'ct-triangulate --help'")
+cli_test(${ct} "usage: unknown option" RC 2 ARGS ${P}/square.json ${P}/quad.json --frobnicate)
+cli_test(${ct} "usage: both inputs from stdin" RC 2 ARGS - -)
+cli_test(${ct} "usage: --vertices below 3" RC 2 ARGS ${P}/square.json ${P}/quad.json --vertices 2)
+cli_test(${ct} "usage: --threshold out of range" RC 2
+  ARGS ${S}/blob.pgm ${S}/cross.pgm --threshold 300)
+cli_test(${ct} "usage: --vertices not a number" RC 2
+  ARGS ${P}/square.json ${P}/quad.json --vertices many)
+
+# --- outputs that cannot be written: exit 4, and nothing else written
+cli_test(${ct} "unwritable -o" RC 4
+  ARGS ${P}/square.json ${P}/quad.json -o /nonexistent-dir/x.json STDERR_REGEX "/nonexistent-dir/x\\.json")
+cli_test(${ct} "unwritable --report leaves no mesh" RC 4 OUT_EMPTY
+  ARGS ${P}/square.json ${P}/quad.json -o @OUT@/mesh.json --report /nonexistent-dir/r.json
+  STDERR_REGEX "/nonexistent-dir/r\\.json")
+cli_test(${ct} "unwritable --obj leaves no mesh" RC 4 OUT_EMPTY
+  ARGS ${P}/square.json ${P}/quad.json -o @OUT@/mesh.json --obj /nonexistent-dir/m
+  STDERR_REGEX "/nonexistent-dir/m_source\\.obj")
+cli_test(${ct} "-o naming a folder is refused" RC 4
+  ARGS ${P}/square.json ${P}/quad.json -o @OUT@ STDERR_REGEX "folder")
+cli_test(${ct} "usage: anchors and source both from stdin" RC 2
+  ARGS - ${P}/quad.json --anchors - STDERR_REGEX "stdin")

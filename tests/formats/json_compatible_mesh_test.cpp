@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/json_compatible_mesh.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/errors.h"
+#include "formats/format_test_support.h"
+
+using namespace morphkit;
+
+namespace {
+
+// A fan around a centre Steiner point: n boundary vertices on a circle, one interior vertex.
+CompatibleMesh fan_mesh(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  CompatibleMesh mesh;
+  mesh.num_input_vertices = n;
+  mesh.source.resize(n + 1, 2);
+  mesh.target.resize(n + 1, 2);
+  mesh.triangles.resize(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    mesh.source.row(i) << std::cos(a) * jitter(rng), std::sin(a) * jitter(rng);
+    mesh.target.row(i) << 100 * std::cos(a) + 0.1, 37.25 * std::sin(a) / 3;
+    mesh.triangles.row(i) << i, (i + 1) % n, n;
+    mesh.boundary.push_back(i);
+  }
+  mesh.source.row(n) << 0, 0;
+  mesh.target.row(n) << 1e-7, -0.0;
+  return mesh;
+}
+
+std::string written(const CompatibleMesh& mesh, const MeshProvenance& provenance = {}) {
+  std::ostringstream out;
+  write_compatible_mesh_json(out, mesh, provenance);
+  return out.str();
+}
+
+CompatibleMesh read_text(const std::string& text, MeshProvenance* provenance = nullptr) {
+  std::istringstream in(text);
+  return read_compatible_mesh_json(in, "mesh.json", provenance);
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("write_compatible_mesh_json: round trip is exact and re-writing is byte-identical") {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const CompatibleMesh mesh = fan_mesh(3 + static_cast<int>(seed) * 7, seed);
+    const std::string text = written(mesh);
+    const CompatibleMesh back = read_text(text);
+    CHECK(back.num_input_vertices == mesh.num_input_vertices);
+    CHECK(back.source == mesh.source);
+    CHECK(back.target == mesh.target);
+    CHECK(back.triangles == mesh.triangles);
+    CHECK(back.boundary == mesh.boundary);
+    CHECK(written(back) == text);
+  }
+}
+
+TEST_CASE("write_compatible_mesh_json: provenance fields round-trip and are omitted when empty") {
+  const CompatibleMesh mesh = fan_mesh(5, 1);
+  MeshProvenance p;
+  p.source_file = "shapes/a \"quoted\".png";
+  p.source_image = "shapes/a \"quoted\".png";
+  p.source_image_width = 128;
+  p.source_image_height = 96;
+  p.target_file = "b.json";
+  const std::string text = written(mesh, p);
+  MeshProvenance back;
+  read_text(text, &back);
+  CHECK(back.source_file == p.source_file);
+  CHECK(back.source_image == p.source_image);
+  CHECK(back.source_image_width == 128);
+  CHECK(back.source_image_height == 96);
+  CHECK(back.target_file == "b.json");
+  CHECK(back.target_image.empty());
+  CHECK(back.target_image_width == 0);
+  CHECK(written(read_text(text), back) == text);
+  CHECK(written(mesh).find("\"file\"") == std::string::npos);
+}
+
+TEST_CASE("write_compatible_mesh_json: fixed key order and layout") {
+  CompatibleMesh mesh;
+  mesh.num_input_vertices = 3;
+  mesh.source.resize(3, 2);
+  mesh.source << 0, 0, 1, 0, 0, 1;
+  mesh.target = 2 * mesh.source;
+  mesh.triangles.resize(1, 3);
+  mesh.triangles << 0, 1, 2;
+  mesh.boundary = {0, 1, 2};
+  CHECK(written(mesh) == R"({
+  "type": "compatible_mesh",
+  "version": 1,
+  "num_input_vertices": 3,
+  "source": {
+    "vertices": [
+      [0, 0],
+      [1, 0],
+      [0, 1]
+    ]
+  },
+  "target": {
+    "vertices": [
+      [0, 0],
+      [2, 0],
+      [0, 2]
+    ]
+  },
+  "triangles": [
+    [0, 1, 2]
+  ],
+  "boundary": [
+    0, 1, 2
+  ]
+}
+)");
+}
+
+TEST_CASE("write_compatible_mesh_json: refuses meshes it could not read back") {
+  CompatibleMesh mesh = fan_mesh(4, 2);
+  mesh.target(1, 1) = NAN;
+  CHECK_THROWS_AS(written(mesh), InvalidInput);
+  mesh = fan_mesh(4, 2);
+  mesh.triangles(0, 2) = 5;
+  CHECK_THROWS_AS(written(mesh), InvalidInput);
+  mesh = fan_mesh(4, 2);
+  mesh.target.conservativeResize(4, 2);
+  CHECK_THROWS_AS(written(mesh), InvalidInput);
+}
+
+TEST_CASE("read_compatible_mesh_json: malformed input gives FormatError with the JSON path") {
+  const std::string good = written(fan_mesh(4, 3));
+  REQUIRE_NOTHROW(read_text(good));
+  const std::string cases[][3] = {
+      {"\"type\": \"compatible_mesh\"", "\"type\": \"polygon\"",
+       "type: expected \"compatible_mesh\", got \"polygon\""},
+      {"\"type\": \"compatible_mesh\",", "", "missing field \"type\""},
+      {"\"version\": 1", "\"version\": 2", "version: unsupported version 2"},
+      {"\"version\": 1,", "", "missing field \"version\""},
+      {"\"num_input_vertices\": 4", "\"num_input_vertices\": 9",
+       "num_input_vertices: 9 exceeds the number of vertices (5)"},
+      {"\"num_input_vertices\": 4", "\"num_input_vertices\": 2.5",
+       "num_input_vertices: expected an integer"},
+      {"[0, 1, 4]", "[0, 1, 5]", "triangles[0][2]: integer 5 out of range [0, 4]"},
+      {"[0, 1, 4]", "[0, -1, 4]", "triangles[0][1]: integer -1 out of range [0, 4]"},
+      {"[0, 1, 4]", "[0, 1]", "triangles[0]: expected 3 elements, got 2"},
+      {"\"triangles\"", "\"triangle\"", "missing field \"triangles\""},
+      {"0, 1, 2, 3\n", "0, 1\n", "boundary: fewer than 3 vertices"},
+      {"0, 1, 2, 3\n", "0, 1, 2, 7\n", "boundary[3]: integer 7 out of range [0, 4]"},
+      {"\"source\": {", "\"source\": {\"image_size\": [0, 3],",
+       "source.image_size[0]: integer 0 out of range"},
+      {"\"target\": {\n    \"vertices\": [\n      [",
+       "\"target\": {\n    \"vertices\": [\n      [0, \"1\"],\n      [",
+       "target.vertices[0][1]: expected a number, got string"},
+      {"\"target\": {\n    \"vertices\": [\n      [",
+       "\"target\": {\n    \"vertices\": [\n      [0, 1],\n      [",
+       "target.vertices: 6 vertices, but source.vertices has 5"},
+      {"{", "[", "not valid JSON"},
+  };
+  for (const auto& [from, to, expected] : cases) {
+    INFO(to);
+    const std::string text = replaced(good, from, to);
+    CHECK_THAT(test::format_error_message([&] { read_text(text); }),
+               Catch::StartsWith("mesh.json: " + expected));
+  }
+}

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/json_polygon.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/errors.h"
+#include "formats/format_test_support.h"
+#include "formats/read_polygon.h"
+
+using namespace morphkit;
+
+namespace {
+
+Points2 read_text(const std::string& text) {
+  std::istringstream in(text);
+  return read_polygon_json(in, "p.json");
+}
+
+std::string written(const Points2& P) {
+  std::ostringstream out;
+  write_polygon_json(out, P);
+  return out.str();
+}
+
+// Coordinates of every magnitude and awkward decimal expansions.
+Points2 awkward_polygon(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  Points2 P(n, 2);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 2; ++k) P(i, k) = std::ldexp(mantissa(rng), exponent(rng) / 10 * (i % 3));
+  }
+  P(0, 0) = 0.1;
+  P(0, 1) = 1.0 / 3.0;
+  return P;
+}
+
+}  // namespace
+
+TEST_CASE("write_polygon_json: round trip is exact and re-writing is byte-identical") {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Points2 P = awkward_polygon(3 + static_cast<int>(seed), seed);
+    const std::string text = written(P);
+    const Points2 back = read_text(text);
+    REQUIRE(back.rows() == P.rows());
+    CHECK((back.array() == P.array()).all());
+    CHECK(written(back) == text);
+  }
+}
+
+TEST_CASE("write_polygon_json: layout is one vertex per line with version 1") {
+  Points2 P(3, 2);
+  P << 0, 0, 1.5, 0, 0.1, 2;
+  CHECK(
+      written(P) ==
+      "{\n  \"version\": 1,\n  \"polygon\": [\n    [0, 0],\n    [1.5, 0],\n    [0.1, 2]\n  ]\n}\n");
+  CHECK_THROWS_AS(written(Points2::Constant(3, 2, NAN)), InvalidInput);
+}
+
+TEST_CASE("read_polygon_json: accepts integers, huge numbers, no version and extra fields") {
+  const Points2 P = read_text(R"({"polygon": [[0, 0], [1e300, -2], [3, 1.5e-300]], "note": "x"})");
+  REQUIRE(P.rows() == 3);
+  CHECK(P(1, 0) == 1e300);
+  CHECK(P(2, 1) == 1.5e-300);
+  CHECK(read_text(R"({"version": 1, "polygon": []})").rows() == 0);
+}
+
+TEST_CASE("read_polygon_json: malformed input names the file and the JSON path") {
+  const std::pair<const char*, const char*> cases[] = {
+      {"", "p.json: not valid JSON: parse error at line 1, column 1"},
+      {"{\"polygon\": [[0, 0],]}", "p.json: not valid JSON: parse error at line 1, column 21"},
+      {"[[0, 0]]", "p.json: expected an object, got array"},
+      {"{}", "p.json: missing field \"polygon\""},
+      {"{\"polygon\": {}}", "p.json: polygon: expected an array, got object"},
+      {"{\"polygon\": [[0, 0], 5]}", "p.json: polygon[1]: expected an array, got number"},
+      {"{\"polygon\": [[0, 0, 0]]}", "p.json: polygon[0]: expected 2 elements, got 3"},
+      {"{\"polygon\": [[0, 0], [1, \"2\"]]}",
+       "p.json: polygon[1][1]: expected a number, got string"},
+      {"{\"polygon\": [[null, 0]]}", "p.json: polygon[0][0]: expected a number, got null"},
+      {"{\"version\": 2, \"polygon\": []}", "p.json: version: unsupported version 2"},
+      {"{\"version\": \"1\", \"polygon\": []}", "p.json: version: unsupported version \"1\""},
+      {"{\"polygon\": [[1e400, 0]]}", "p.json: not valid JSON: number overflow"},
+  };
+  for (const auto& [text, expected] : cases) {
+    INFO(text);
+    CHECK_THAT(test::format_error_message([&] { read_text(text); }), Catch::StartsWith(expected));
+  }
+}
+
+TEST_CASE("read_polygon: dispatches on the extension, case-insensitively") {
+  test::ScratchDir scratch;
+  test::write_file(scratch.path("square.JSON"), R"({"polygon": [[0, 0], [1, 0], [1, 1], [0, 1]]})");
+  const PolygonInput input = read_polygon(scratch.path("square.JSON"));
+  CHECK(input.kind == "json");
+  CHECK(input.polygon.rows() == 4);
+  CHECK(input.image_width == 0);
+
+  const std::string missing = scratch.path("missing.json");
+  CHECK(test::format_error_message([&] { read_polygon(missing); }) ==
+        missing + ": cannot open: no such file");
+  test::write_file(scratch.path("shape.xyz"), "");
+  CHECK_THAT(test::format_error_message([&] { read_polygon(scratch.path("shape.xyz")); }),
+             Catch::Contains("unknown file type '.xyz'"));
+  CHECK_THAT(test::format_error_message([&] { read_polygon(scratch.path("noext")); }),
+             Catch::Contains("no file extension"));
+  test::write_file(scratch.path("broken.json"), "{\"polygon\": [[0, 0], [1]]}");
+  CHECK(test::format_error_message([&] { read_polygon(scratch.path("broken.json")); }) ==
+        scratch.path("broken.json") + ": polygon[1]: expected 2 elements, got 1");
+}

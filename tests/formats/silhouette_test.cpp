@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/silhouette.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "core/errors.h"
+#include "formats/format_test_support.h"
+#include "formats/read_polygon.h"
+
+using namespace morphkit;
+
+namespace {
+
+GreyImage blank(int width, int height) {
+  return {width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height, 0)};
+}
+
+void fill_rect(GreyImage& image, int x0, int y0, int x1, int y1, std::uint8_t level = 255) {
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x)
+      image.pixels[static_cast<std::size_t>(y) * image.width + x] = level;
+  }
+}
+
+void fill_disk(GreyImage& image, double cx, double cy, double r) {
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) {
+        image.pixels[static_cast<std::size_t>(y) * image.width + x] = 255;
+      }
+    }
+  }
+}
+
+// Binary PGM (P5): decoded by OpenCV's imgcodecs, so read_silhouette's file path is exercised.
+std::string pgm(const GreyImage& image) {
+  return "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n" +
+         std::string(image.pixels.begin(), image.pixels.end());
+}
+
+Points2 trace(const GreyImage& image, double tolerance = 1.0) {
+  SilhouetteOptions options;
+  options.simplify_tolerance = tolerance;
+  return trace_silhouette(image, options, "test.png");
+}
+
+double cross(const Points2& P, Eigen::Index a, Eigen::Index b, Eigen::Index c) {
+  return (P(b, 0) - P(a, 0)) * (P(c, 1) - P(a, 1)) - (P(b, 1) - P(a, 1)) * (P(c, 0) - P(a, 0));
+}
+
+// Brute force: no two non-adjacent edges meet, no two adjacent edges overlap.
+bool is_simple(const Points2& P) {
+  const Eigen::Index n = P.rows();
+  const auto within = [&](Eigen::Index a, Eigen::Index b, Eigen::Index p) {
+    return std::min(P(a, 0), P(b, 0)) <= P(p, 0) && P(p, 0) <= std::max(P(a, 0), P(b, 0)) &&
+           std::min(P(a, 1), P(b, 1)) <= P(p, 1) && P(p, 1) <= std::max(P(a, 1), P(b, 1));
+  };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index a = i, b = (i + 1) % n;
+    if (cross(P, a, b, (i + 2) % n) == 0 && within(a, b, (i + 2) % n)) return false;
+    for (Eigen::Index j = i + 2; j < n; ++j) {
+      const Eigen::Index c = j, d = (j + 1) % n;
+      if (d == a) continue;
+      const double o1 = cross(P, a, b, c), o2 = cross(P, a, b, d);
+      const double o3 = cross(P, c, d, a), o4 = cross(P, c, d, b);
+      if ((o1 * o2 < 0 && o3 * o4 < 0) || (o1 == 0 && within(a, b, c)) ||
+          (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
+          (o4 == 0 && within(c, d, b))) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// The invariants every traced polygon has: >= 3 vertices, positive signed area on the raw pixel
+// coordinates, no repeated consecutive vertex, no zero-width spike, integer coordinates in the
+// image, and simple.
+void check_clean(const Points2& P, const GreyImage& image) {
+  REQUIRE(P.rows() >= 3);
+  CHECK(signed_area2(P) > 0);
+  const Eigen::Index n = P.rows();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto prev = P.row((i + n - 1) % n), next = P.row((i + 1) % n);
+    CHECK(P.row(i) != next);
+    CHECK(prev != next);
+    CHECK(P(i, 0) == std::round(P(i, 0)));
+    CHECK((P(i, 0) >= 0 && P(i, 0) < image.width && P(i, 1) >= 0 && P(i, 1) < image.height));
+  }
+  CHECK(is_simple(P));
+}
+
+}  // namespace
+
+TEST_CASE("trace_silhouette: a filled rectangle gives its four pixel-centre corners") {
+  GreyImage image = blank(40, 30);
+  fill_rect(image, 5, 7, 24, 19);
+  const Points2 P = trace(image);
+  check_clean(P, image);
+  REQUIRE(P.rows() == 4);
+  CHECK(P.col(0).minCoeff() == 5);
+  CHECK(P.col(0).maxCoeff() == 24);
+  CHECK(P.col(1).minCoeff() == 7);
+  CHECK(P.col(1).maxCoeff() == 19);
+  CHECK(signed_area2(P) == 2.0 * 19 * 12);
+  CHECK(P.row(0) == Eigen::RowVector2d(5, 7));  // starts at the top-left vertex
+
+  const Points2 all = trace(image, 0.0);  // tolerance 0 keeps every boundary pixel centre
+  check_clean(all, image);
+  CHECK(all.rows() == 2 * 19 + 2 * 12);
+}
+
+TEST_CASE("trace_silhouette: a disk matches its drawn bounding box within 1 pixel") {
+  GreyImage image = blank(101, 81);
+  fill_disk(image, 50, 40, 30);
+  for (double tolerance : {0.0, 0.5, 1.0, 2.0}) {
+    INFO("tolerance " << tolerance);
+    const Points2 P = trace(image, tolerance);
+    check_clean(P, image);
+    CHECK(std::abs(P.col(0).minCoeff() - 20) <= 1);
+    CHECK(std::abs(P.col(0).maxCoeff() - 80) <= 1);
+    CHECK(std::abs(P.col(1).minCoeff() - 10) <= 1);
+    CHECK(std::abs(P.col(1).maxCoeff() - 70) <= 1);
+    CHECK(signed_area2(P) / 2 == Approx(M_PI * 30 * 30).epsilon(0.05));
+  }
+}
+
+TEST_CASE("trace_silhouette: 1-pixel hairs and shapes on the image border stay clean") {
+  GreyImage image = blank(30, 30);
+  fill_rect(image, 0, 0, 12, 12);  // touches the top-left border
+  fill_rect(image, 13, 6, 25, 6);  // a 1-pixel-wide hair to the right
+  fill_rect(image, 4, 13, 4, 29);  // a hair down to the bottom border
+  for (double tolerance : {0.0, 1.0, 3.0}) {
+    INFO("tolerance " << tolerance);
+    const Points2 P = trace(image, tolerance);
+    check_clean(P, image);
+    CHECK(P.col(0).minCoeff() == 0);
+    CHECK(P.col(1).minCoeff() == 0);
+  }
+}
+
+TEST_CASE("trace_silhouette: parts touching diagonally keep the larger loop, still simple") {
+  GreyImage image = blank(40, 40);
+  fill_rect(image, 2, 2, 20, 20);
+  fill_rect(image, 21, 21, 30, 30);  // touches the big square at one pixel corner
+  fill_rect(image, 25, 2, 25, 12);   // joined through a 1-pixel bridge from a diagonal pixel
+  for (double tolerance : {0.0, 1.0}) {
+    const Points2 P = trace(image, tolerance);
+    check_clean(P, image);
+    CHECK(P.col(0).maxCoeff() == 20);
+    CHECK(P.col(1).maxCoeff() == 20);
+  }
+}
+
+TEST_CASE("trace_silhouette: a coarse tolerance never cuts across a narrow gap") {
+  GreyImage image = blank(60, 60);
+  fill_rect(image, 5, 5, 54, 54);
+  fill_rect(image, 29, 5, 29, 50, 0);  // a slit one pixel wide: a U with touching arms
+  fill_rect(image, 14, 20, 44, 20, 0);
+  for (double tolerance : {1.0, 3.0, 10.0, 30.0}) {
+    INFO("tolerance " << tolerance);
+    check_clean(trace(image, tolerance), image);
+  }
+}
+
+TEST_CASE("trace_silhouette: the largest shape wins and the threshold is respected") {
+  GreyImage image = blank(60, 40);
+  fill_rect(image, 2, 2, 10, 10);
+  fill_rect(image, 20, 5, 50, 30, 100);  // largest, but grey 100
+  SilhouetteOptions options;
+  Points2 P = trace_silhouette(image, options, "x");
+  CHECK(P.col(0).maxCoeff() == 10);
+  options.threshold = 99;
+  P = trace_silhouette(image, options, "x");
+  CHECK(P.col(0).maxCoeff() == 50);
+}
+
+TEST_CASE("trace_silhouette: unusable images give FormatError naming the file") {
+  CHECK(test::format_error_message([] { trace(GreyImage{}); }) == "test.png: empty image");
+  CHECK_THAT(test::format_error_message([] { trace(blank(8, 8)); }),
+             Catch::StartsWith("test.png: no foreground pixel (grey level > 127)"));
+  GreyImage dot = blank(8, 8);
+  fill_rect(dot, 3, 3, 3, 3);
+  CHECK_THAT(test::format_error_message([&] { trace(dot); }), Catch::Contains("too thin"));
+  GreyImage line = blank(8, 8);
+  fill_rect(line, 1, 3, 6, 3);
+  CHECK_THAT(test::format_error_message([&] { trace(line, 0.0); }), Catch::Contains("too thin"));
+  SilhouetteOptions bad;
+  bad.simplify_tolerance = -1;
+  CHECK_THROWS_AS(trace_silhouette(line, bad, "x"), InvalidInput);
+}
+
+TEST_CASE("read_polygon: an image file is traced in its pixel frame") {
+  test::ScratchDir scratch;
+  GreyImage image = blank(32, 24);
+  fill_rect(image, 3, 4, 20, 15);
+  test::write_file(scratch.path("shape.pgm"), pgm(image));
+  const PolygonInput input = read_polygon(scratch.path("shape.pgm"));
+  CHECK(input.kind == "image");
+  CHECK(input.image_width == 32);
+  CHECK(input.image_height == 24);
+  CHECK(input.polygon == trace(image));
+
+  test::write_file(scratch.path("broken.png"), "not a png");
+  CHECK(test::format_error_message([&] { read_polygon(scratch.path("broken.png")); }) ==
+        scratch.path("broken.png") + ": cannot decode image");
+  test::write_file(scratch.path("empty.png"), "");
+  CHECK_THROWS_AS(read_polygon(scratch.path("empty.png")), FormatError);
+}
+
+TEST_CASE("read_polygon: every kimia99 silhouette gives a clean polygon") {
+  const std::filesystem::path dir =
+      std::filesystem::path(MORPHKIT_SHARED_DATA_DIR) / "shapes/kimia99";
+  if (!std::filesystem::is_directory(dir)) {
+    WARN("skipped: " << dir.string() << " is absent");
+    return;
+  }
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".png") continue;
+    INFO(entry.path().string());
+    const PolygonInput input = read_polygon(entry.path().string());
+    GreyImage frame{input.image_width, input.image_height, {}};
+    check_clean(input.polygon, frame);
+    ++count;
+  }
+  CHECK(count == 99);
+}

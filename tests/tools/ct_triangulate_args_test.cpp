@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "tools/ct-triangulate/args.h"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "formats/format_error.h"
+#include "tools/common/tool_argv.h"
+
+namespace {
+
+using morphkit::tools::ct_triangulate::add_args;
+using morphkit::tools::ct_triangulate::Args;
+
+const std::string kSquare = MORPHKIT_TESTDATA_DIR "/polygons/square.json";
+const std::string kQuad = MORPHKIT_TESTDATA_DIR "/polygons/quad.json";
+
+Args parse(std::vector<std::string> args) {
+  args.insert(args.begin(), "ct-triangulate");
+  morphkit::test::ToolArgv argv(args);
+  CLI::App app;
+  Args a;
+  add_args(app, a);
+  app.parse(argv.argc(), argv.argv());
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("ct-triangulate args: defaults match the library defaults") {
+  const Args a = parse({kSquare, kQuad});
+  CHECK(a.source == kSquare);
+  CHECK(a.target == kQuad);
+  CHECK(a.output == "-");
+  CHECK(a.vertices == 0);
+  CHECK(a.silhouette.simplify_tolerance == morphkit::SilhouetteOptions{}.simplify_tolerance);
+  CHECK(a.silhouette.threshold == morphkit::SilhouetteOptions{}.threshold);
+  CHECK_FALSE(a.check);
+  CHECK(a.verbosity == 0);
+}
+
+TEST_CASE("ct-triangulate args: every option binds to its field") {
+  const Args a = parse({kSquare,     kQuad,         "-o",         "m.json",    "--obj",
+                        "p",         "--report",    "r.json",     "--picture", "m.png",
+                        "--anchors", kSquare,       "--vertices", "64",        "--simplify",
+                        "0.5",       "--threshold", "100",        "--check",   "-vv"});
+  CHECK(a.output == "m.json");
+  CHECK(a.obj_prefix == "p");
+  CHECK(a.report == "r.json");
+  CHECK(a.picture == "m.png");
+  CHECK(a.anchors == kSquare);
+  CHECK(a.vertices == 64);
+  CHECK(a.silhouette.simplify_tolerance == 0.5);
+  CHECK(a.silhouette.threshold == 100);
+  CHECK(a.check);
+  CHECK(a.verbosity == 2);
+}
+
+TEST_CASE("ct-triangulate args: one input may be stdin, not both") {
+  CHECK(parse({"-", kQuad}).source == "-");
+  CHECK_THROWS_AS(parse({"-", "-"}), CLI::ValidationError);
+}
+
+TEST_CASE("ct-triangulate args: ranges are usage errors") {
+  CHECK_THROWS_AS(parse({kSquare, kQuad, "--vertices", "2"}), CLI::ValidationError);
+  CHECK_THROWS_AS(parse({kSquare, kQuad, "--threshold", "256"}), CLI::ValidationError);
+  CHECK_THROWS_AS(parse({kSquare, kQuad, "--simplify", "-1"}), CLI::ValidationError);
+  CHECK_THROWS_AS(parse({kSquare}), CLI::RequiredError);
+}
+
+TEST_CASE("ct-triangulate args: a missing input file is an input error") {
+  CHECK_THROWS_AS(parse({kSquare, "/no/such/file.json"}), morphkit::FormatError);
+}

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// ct-triangulate's command line (docs/man/ct-triangulate.md), separate from main.cpp so that
+/// tests/tools/ct_triangulate_args_test.cpp can parse argument lists without running the tool.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "formats/read_polygon.h"
+#include "tools/common/input_file.h"
+#include "tools/common/output_file.h"
+#include "tools/common/verbosity_flag.h"
+
+namespace morphkit::tools::ct_triangulate {
+
+struct Args {
+  std::string source;        ///< SOURCE: polygon JSON, silhouette image, or "-" (stdin, JSON)
+  std::string target;        ///< TARGET: same kinds; at most one input is "-"
+  std::string output = "-";  ///< -o: compatible-mesh JSON; "-" is stdout
+  std::string obj_prefix;    ///< --obj: PREFIX_source.obj and PREFIX_target.obj; "" writes none
+  std::string report;        ///< --report: metrics JSON; "" writes none
+  std::string picture;       ///< --picture: PNG of both meshes; "" writes none
+  std::string anchors;       ///< --anchors: anchor pairs JSON; "" uses no anchors
+  int vertices = 0;  ///< --vertices: resample both to N; 0 keeps equal counts or uses the max
+  SilhouetteOptions silhouette;  ///< --simplify, --threshold (defaults documented there)
+  bool check = false;            ///< --check: also check the mesh as re-read from its JSON text
+  int verbosity = 0;             ///< -v count
+};
+
+inline void add_args(CLI::App& app, Args& a) {
+  app.add_option("SOURCE", a.source, "Source shape: polygon JSON, silhouette image or - (stdin)")
+      ->type_name("FILE")
+      ->required()
+      ->check(input_file());
+  app.add_option("TARGET", a.target, "Target shape: polygon JSON, silhouette image or - (stdin)")
+      ->type_name("FILE")
+      ->required()
+      ->check(input_file());
+  app.add_option("-o,--output", a.output, "Compatible-mesh JSON to write (- is stdout)")
+      ->type_name("FILE")
+      ->capture_default_str()
+      ->check(output_file());
+  app.add_option("--obj", a.obj_prefix,
+                 "Also write PREFIX_source.obj and PREFIX_target.obj (PREFIX ending in / writes "
+                 "PREFIX/source.obj and PREFIX/target.obj)")
+      ->type_name("PREFIX");
+  app.add_option("--report", a.report, "Write metrics (angles, Steiner points, time) as JSON")
+      ->type_name("FILE")
+      ->check(output_file());
+  app.add_option("--picture", a.picture, "Write a PNG of both meshes side by side")
+      ->type_name("FILE.png")
+      ->check(output_file());
+  app.add_option("--anchors", a.anchors, "Anchor pairs JSON: vertices that must correspond")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--vertices", a.vertices,
+                 "Resample both boundaries to N vertices (default: keep equal counts, else the "
+                 "larger count)")
+      ->type_name("N")
+      ->check(CLI::Range(3, 1000000));
+  app.add_option("--simplify", a.silhouette.simplify_tolerance,
+                 "Silhouettes: contour simplification tolerance in pixels (0 keeps every contour "
+                 "pixel)")
+      ->type_name("PX")
+      ->check(CLI::Range(0.0, 1.0e6))
+      ->capture_default_str();
+  app.add_option("--threshold", a.silhouette.threshold,
+                 "Silhouettes: grey level above which a pixel is inside the shape")
+      ->type_name("T")
+      ->check(CLI::Range(0, 255))
+      ->capture_default_str();
+  app.add_flag(
+      "--check", a.check,
+      "Also check the mesh as re-read from its JSON text (it is always checked in memory)");
+  add_verbosity_flag(app, a.verbosity);
+  app.callback([&a] {
+    if ((a.source == "-") + (a.target == "-") + (a.anchors == "-") > 1) {
+      throw CLI::ValidationError("SOURCE, TARGET, --anchors",
+                                 "at most one of them can be - (stdin)");
+    }
+    if ((a.output == "-") + (a.report == "-") + (a.picture == "-") > 1) {
+      throw CLI::ValidationError("-o, --report, --picture",
+                                 "at most one of them can be - (stdout)");
+    }
+  });
+}
+
+}  // namespace morphkit::tools::ct_triangulate
