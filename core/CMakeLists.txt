@@ -9,6 +9,7 @@ add_library(morphkit_core STATIC
   triangulation/link_path.cpp
   triangulation/mean_value_mapping.cpp
   triangulation/optimal_pair_triangulation.cpp
+  triangulation/overlay_pair_triangulation.cpp
   triangulation/polygon_visibility.cpp
   triangulation/correspondence.cpp
   triangulation/mesh_quality.cpp

@@ -136,7 +136,7 @@ void draw_panel(cv::Mat& panel, const char* title, const Points2& V, const Compa
 
   char caption[256];
   std::snprintf(caption, sizeof caption,
-                "%s: %d vertices (%d Steiner), %d triangles, min angle %.1f deg, %d <= %g deg",
+                "%s: %d vertices (%d Steiner), %d triangles, min angle %.2f deg, %d <= %g deg",
                 title, static_cast<int>(V.rows()),
                 static_cast<int>(V.rows()) - mesh.num_input_vertices,
                 static_cast<int>(mesh.triangles.rows()), mesh.triangles.rows() ? min_angle : 0.0,

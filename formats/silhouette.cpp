@@ -65,23 +65,34 @@ long long area2(const Contour& c) {
 }
 
 // A pixel the contour visits twice (a bridge one pixel wide, or two parts touching diagonally)
-// splits it into loops that share a vertex, which no simple polygon can; keep the larger loop.
-Contour without_pinches(Contour c) {
-  for (bool split = true; split && c.size() >= 3;) {
-    split = false;
-    std::map<std::pair<int, int>, std::size_t> seen;
-    for (std::size_t j = 0; j < c.size() && !split; ++j) {
-      const auto [it, inserted] = seen.emplace(std::pair{c[j].x, c[j].y}, j);
-      if (inserted) continue;
-      const auto i = static_cast<long>(it->second);
-      Contour inner(c.begin() + i, c.begin() + static_cast<long>(j));
-      Contour outer(c.begin() + static_cast<long>(j), c.end());
-      outer.insert(outer.end(), c.begin(), c.begin() + i);
-      c = clean_cyclic(std::abs(area2(inner)) >= std::abs(area2(outer)) ? inner : outer, false);
-      split = true;
+// splits it into loops that share a vertex, which no simple polygon can. Cut off each loop as its
+// end is reached (a stack, so O(n log n) even for a checkerboard) and keep the largest.
+Contour without_pinches(const Contour& contour) {
+  Contour stack, best;
+  long long best_area = -1;
+  std::map<std::pair<int, int>, std::size_t> position;  // of each point on the stack
+  const auto key = [](const cv::Point& p) { return std::pair{p.x, p.y}; };
+  const auto consider = [&](Contour loop) {
+    const long long area = std::abs(area2(loop));
+    if (area > best_area) {
+      best_area = area;
+      best = std::move(loop);
     }
+  };
+  for (const cv::Point& p : contour) {
+    const auto it = position.find(key(p));
+    if (it == position.end()) {
+      position.emplace(key(p), stack.size());
+      stack.push_back(p);
+      continue;
+    }
+    const auto start = static_cast<long>(it->second);
+    consider(Contour(stack.begin() + start, stack.end()));
+    for (auto k = stack.begin() + start + 1; k != stack.end(); ++k) position.erase(key(*k));
+    stack.erase(stack.begin() + start + 1, stack.end());
   }
-  return c;
+  consider(stack);
+  return clean_cyclic(best, false);
 }
 
 int orientation(const cv::Point& a, const cv::Point& b, const cv::Point& c) {
@@ -167,6 +178,9 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
     throw InvalidInput("silhouette threshold must be in 0..255");
   }
   if (image.width <= 0 || image.height <= 0) throw FormatError(name, "empty image");
+  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {
+    throw InvalidInput("trace_silhouette: pixel count is not width * height");
+  }
   const cv::Mat grey(image.height, image.width, CV_8UC1,
                      const_cast<std::uint8_t*>(image.pixels.data()));
   cv::Mat mask, padded;

@@ -9,7 +9,7 @@ out=out/demo
 mkdir -p "$out"
 "${MORPHKIT_BUILD_DIR:-build}/bin/ct-triangulate" \
   testdata/silhouettes/human.png testdata/silhouettes/airplane.png \
-  --vertices 64 -o "$out/mesh.json" --obj "$out/" --report "$out/report.json" \
+  --vertices 40 -o "$out/mesh.json" --obj "$out/" --report "$out/report.json" \
   --picture "$out/meshes.png" --check
 
 python3 - "$out/report.json" <<'PY'

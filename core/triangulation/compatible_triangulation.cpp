@@ -17,6 +17,7 @@
 #include "core/triangulation/convex_pair_triangulation.h"
 #include "core/triangulation/link_path.h"
 #include "core/triangulation/optimal_pair_triangulation.h"
+#include "core/triangulation/overlay_pair_triangulation.h"
 #include "core/triangulation/polygon_visibility.h"
 
 namespace morphkit {
@@ -50,6 +51,7 @@ struct Split {
   int path_polygon = -1;     // -1: a diagonal of both; else the polygon that gets the link path
   std::vector<Vec2> bends;   // link path bends in path_polygon
   int links = 1;
+  int progress = 0;          // 0: guaranteed to reduce the reflex count (see plan_node), 1: not
 };
 
 class Decomposer {
@@ -119,6 +121,15 @@ private:
         if (++retries_ > kMaxRetries) throw;
       }
     }
+    // Nothing splits this pair (or every split failed below): the overlay always works.
+    try {
+      emit_pair(node.ids, overlay_pair_triangulation(plan.poly[0], plan.poly[1]), 0);
+      ++stats_.leaves;
+      ++stats_.overlay_leaves;
+      return;
+    } catch (const SolverError&) {
+      if (!failure) throw;
+    }
     if (failure) std::rethrow_exception(failure);
     throw SolverError("compatible triangulation: no diagonal or link path splits a sub-polygon pair of " +
                       std::to_string(node.ids.size()) + " vertices");
@@ -148,8 +159,12 @@ private:
       }
     }
     if (!has_reflex[0] || !has_reflex[1]) {
-      emit_leaf(node, poly, !has_reflex[0], !has_reflex[1]);
-      return true;
+      try {
+        emit_leaf(node, poly, !has_reflex[0], !has_reflex[1]);
+        return true;
+      } catch (const SolverError&) {
+        return false;  // no splits planned: solve() falls back to the overlay
+      }
     }
 
     std::vector<int> candidates;  // local vertices reflex in either polygon
@@ -176,6 +191,7 @@ private:
     };
     auto adjacent = [&](int a, int b) { return (a + 1) % n == b || (b + 1) % n == a; };
     auto better = [&](const Split& x, const Split& y) {  // is x better than y? (symmetric ties)
+      if (x.progress != y.progress) return x.progress < y.progress;
       if (x.links != y.links) return x.links < y.links;
       if (x.score != y.score) return x.score > y.score;
       const auto kx = std::minmax(node.ids[x.a], node.ids[x.b]);
@@ -215,7 +231,24 @@ private:
     }
 
     // No common diagonal: a chord of one polygon and a link path in the other (eq. 3.2).
+    // Progress: a chord in the polygon with fewer reflex vertices that resolves a reflex vertex
+    // there (both parts of its angle below pi) leaves each child with fewer reflex vertices in
+    // that polygon, so min(reflex of source, reflex of target) falls with every such split and the
+    // recursion ends (link paths add reflex bends to the other polygon only). Such chords rank
+    // first; others are a fallback.
+    int reflex_count[2] = {0, 0};
+    for (int s = 0; s < 2; ++s)
+      for (int i = 0; i < n; ++i) reflex_count[s] += is_reflex_angle(angle[s][i]);
+    const int fewest = std::min(reflex_count[0], reflex_count[1]);
+    auto resolves = [&](int s, int v, int w) {
+      if (!is_reflex_angle(angle[s][v])) return false;
+      const Vec2 d = poly[s][w] - poly[s][v];
+      const Vec2 next = poly[s][(v + 1) % n] - poly[s][v];
+      const Vec2 prev = poly[s][(v + n - 1) % n] - poly[s][v];
+      return ccw_angle(next, d) < M_PI - kFlatAngleTolerance && ccw_angle(d, prev) < M_PI - kFlatAngleTolerance;
+    };
     struct Chord {
+      int progress;
       double score;
       int straight, a, b;
     };
@@ -226,12 +259,18 @@ private:
           const int b = local_of.at(g);
           if (adjacent(a, b)) continue;
           const double score = chord_score(s, a, b);
-          if (score > kMinSplitAngle && node.ids[a] < node.ids[b]) chords.push_back({score, s, a, b});
-          if (score > kMinSplitAngle && node.ids[b] < node.ids[a]) chords.push_back({score, s, b, a});
+          if (!(score > kMinSplitAngle)) continue;
+          const int progress =
+              reflex_count[s] == fewest && (resolves(s, a, b) || resolves(s, b, a)) ? 0 : 1;
+          if (node.ids[a] < node.ids[b])
+            chords.push_back({progress, score, s, a, b});
+          else
+            chords.push_back({progress, score, s, b, a});
         }
       }
     }
     std::sort(chords.begin(), chords.end(), [&](const Chord& x, const Chord& y) {
+      if (x.progress != y.progress) return x.progress < y.progress;
       if (x.score != y.score) return x.score > y.score;
       const auto kx = std::minmax(node.ids[x.a], node.ids[x.b]);
       const auto ky = std::minmax(node.ids[y.a], node.ids[y.b]);
@@ -249,6 +288,11 @@ private:
       if (it == seen[s].end()) it = seen[s].emplace(v, walker_for(s, poly, walker)->candidates_visible_from_vertex(v)).first;
       return it->second;
     };
+    // A split without the reflex guarantee must at least leave both children smaller.
+    auto shrinks = [&](const Split& c) {
+      const int bends = static_cast<int>(c.bends.size());
+      return (c.b - c.a + n) % n + 1 + bends < n && (c.a - c.b + n) % n + 1 + bends < n;
+    };
     int tried = 0;
     for (const Chord& ch : chords) {
       if (tried >= kLinkChordTrials) break;
@@ -258,8 +302,8 @@ private:
                                              sight(path, ch.a), sight(path, ch.b));
       if (!lp.found()) continue;
       Split c{std::min({ch.score, lp.quality, path_clearance(poly, ch, lp.bends)}), ch.a, ch.b, path,
-              lp.bends, 2};
-      if (c.score > kMinSplitAngle) plan.splits.push_back(c);
+              lp.bends, 2, ch.progress};
+      if (c.score > kMinSplitAngle && (c.progress == 0 || shrinks(c))) plan.splits.push_back(c);
     }
     if (plan.splits.empty()) {
       tried = 0;
@@ -271,8 +315,8 @@ private:
             find_link_path(poly[path], *walker_for(path, poly, walker), ch.a, ch.b, kMaxLinks);
         if (!lp.found()) continue;
         Split c{std::min({ch.score, lp.quality, path_clearance(poly, ch, lp.bends)}), ch.a, ch.b, path, lp.bends,
-                static_cast<int>(lp.bends.size()) + 1};
-        if (c.score > kMinSplitAngle) plan.splits.push_back(c);
+                static_cast<int>(lp.bends.size()) + 1, ch.progress};
+        if (c.score > kMinSplitAngle && (c.progress == 0 || shrinks(c))) plan.splits.push_back(c);
       }
     }
     std::sort(plan.splits.begin(), plan.splits.end(), better);
@@ -385,7 +429,6 @@ private:
   }
 
   void emit_leaf(const Node& node, const std::vector<Vec2> (&poly)[2], bool convex0, bool convex1) {
-    ++stats_.leaves;
     // Triangulate the non-convex member and map it onto the convex one. When both are convex,
     // try both ways and keep the one with the larger smallest angle (a symmetric choice).
     std::optional<PairTriangulation> best;
@@ -394,8 +437,8 @@ private:
     for (int free = 0; free < 2; ++free) {
       if (!(free == 0 ? convex1 : convex0)) continue;
       PairTriangulation t = triangulate_convex_pair(poly[free], poly[1 - free]);
-      const double a = std::min(smallest_angle(t, poly[free], t.steiner_free),
-                                smallest_angle(t, poly[1 - free], t.steiner_convex));
+      const double a = std::min(smallest_angle(t, poly[free], t.steiner_first),
+                                smallest_angle(t, poly[1 - free], t.steiner_second));
       // Ties go to the smaller triangle list, so that the choice does not depend on which
       // polygon is the source.
       if (!best || a > best_angle || (a == best_angle && t.triangles < best->triangles)) {
@@ -404,17 +447,22 @@ private:
         best_angle = a;
       }
     }
-    std::vector<int> global = node.ids;
-    const auto& in_free = best->steiner_free;
-    const auto& in_convex = best->steiner_convex;
-    for (size_t k = 0; k < in_free.size(); ++k) {
+    emit_pair(node.ids, *best, best_free);
+    ++stats_.leaves;
+  }
+
+  // Appends a sub-polygon pair's triangulation; `first` is the polygon (0 source, 1 target) whose
+  // Steiner positions are pair.steiner_first.
+  void emit_pair(const std::vector<int>& ids, const PairTriangulation& pair, int first) {
+    std::vector<int> global = ids;
+    for (size_t k = 0; k < pair.steiner_first.size(); ++k) {
       global.push_back(static_cast<int>(pos_[0].size()));
-      pos_[best_free].push_back(in_free[k]);
-      pos_[1 - best_free].push_back(in_convex[k]);
+      pos_[first].push_back(pair.steiner_first[k]);
+      pos_[1 - first].push_back(pair.steiner_second[k]);
     }
-    stats_.interior_steiner += static_cast<int>(in_free.size());
+    stats_.interior_steiner += static_cast<int>(pair.steiner_first.size());
     check_budget();
-    emit_triangles(global, best->triangles);
+    emit_triangles(global, pair.triangles);
   }
 
   void emit_triangles(const std::vector<int>& global, const std::vector<std::array<int, 3>>& tris) {

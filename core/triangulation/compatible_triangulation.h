@@ -26,6 +26,7 @@ struct CompatibleTriangulationStats {
   int link_path_splits = 0;        ///< splits by a link path (thesis 3.2, eq. 3.2)
   int leaves = 0;                  ///< final sub-polygon pairs with one convex member
   int optimal_leaves = 0;          ///< final pairs solved without Steiner points by the dynamic programme
+  int overlay_leaves = 0;          ///< final pairs no split could reduce, solved by the overlay fallback
   int link_path_steiner = 0;       ///< Steiner points on link paths
   int interior_steiner = 0;        ///< Steiner points inside leaves, placed by mean value coordinates
 };

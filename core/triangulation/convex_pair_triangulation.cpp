@@ -115,8 +115,8 @@ PairTriangulation triangulate_convex_pair(const std::vector<Vec2>& free,
   }
   PairTriangulation out;
   out.triangles = std::move(tris);
-  out.steiner_free.assign(pos_free.begin() + n, pos_free.end());
-  out.steiner_convex.assign(pos_convex.begin() + n, pos_convex.end());
+  out.steiner_first.assign(pos_free.begin() + n, pos_free.end());
+  out.steiner_second.assign(pos_convex.begin() + n, pos_convex.end());
   return out;
 }
 

@@ -8,11 +8,11 @@
 namespace morphkit {
 
 /// A compatible triangulation of one final sub-polygon pair, over local indices: 0..n-1 are the
-/// polygon vertices, n.. the interior Steiner points listed in `steiner_free` / `steiner_convex`.
+/// polygon vertices, n.. the interior Steiner points listed in `steiner_first` / `steiner_second`.
 struct PairTriangulation {
   std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise in both polygons
-  std::vector<Vec2> steiner_free;             ///< Steiner positions in the free polygon
-  std::vector<Vec2> steiner_convex;           ///< the same points in the convex polygon
+  std::vector<Vec2> steiner_first;            ///< Steiner positions in the first polygon argument
+  std::vector<Vec2> steiner_second;           ///< the same points in the second polygon argument
 };
 
 /// Compatible triangulation of a sub-polygon pair whose `convex` member has no reflex vertex

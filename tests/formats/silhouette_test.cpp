@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/errors.h"
+#include "core/geometry/validate_polygon.h"
 #include "formats/format_test_support.h"
 #include "formats/read_polygon.h"
 
@@ -153,6 +154,35 @@ TEST_CASE("trace_silhouette: parts touching diagonally keep the larger loop, sti
   }
 }
 
+TEST_CASE("trace_silhouette: a chain of squares touching at corners keeps the largest square") {
+  GreyImage image = blank(300, 300);
+  int largest_at = 0;
+  for (int k = 0, at = 0; at + 5 <= 300; ++k) {
+    const int size = k == 50 ? 5 : 3;  // the contour visits every corner pixel twice
+    if (k == 50) largest_at = at;
+    fill_rect(image, at, at, at + size - 1, at + size - 1);
+    at += size;
+  }
+  for (double tolerance : {0.0, 1.0}) {
+    const Points2 P = trace(image, tolerance);
+    check_clean(P, image);
+    CHECK(P.col(0).minCoeff() == largest_at);
+    CHECK(P.col(0).maxCoeff() == largest_at + 4);
+    CHECK(P.col(1).minCoeff() == largest_at);
+  }
+}
+
+TEST_CASE("trace_silhouette: an 8-connected checkerboard traces its simple zigzag outline") {
+  GreyImage image = blank(300, 200);
+  for (int y = 0; y < 200; ++y) {
+    for (int x = y % 2; x < 300; x += 2) image.pixels[y * 300 + x] = 255;
+  }
+  const Points2 P = trace(image, 0.0);
+  check_clean(P, image);
+  CHECK(P.col(0).maxCoeff() - P.col(0).minCoeff() >= 298);
+  CHECK(P.col(1).maxCoeff() - P.col(1).minCoeff() >= 198);
+}
+
 TEST_CASE("trace_silhouette: a coarse tolerance never cuts across a narrow gap") {
   GreyImage image = blank(60, 60);
   fill_rect(image, 5, 5, 54, 54);
@@ -223,6 +253,7 @@ TEST_CASE("read_polygon: every kimia99 silhouette gives a clean polygon") {
     const PolygonInput input = read_polygon(entry.path().string());
     GreyImage frame{input.image_width, input.image_height, {}};
     check_clean(input.polygon, frame);
+    CHECK_NOTHROW(validate_polygon(input.polygon, entry.path().string()));
     ++count;
   }
   CHECK(count == 99);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "formats/format_error.h"
-#include "tools/common/tool_argv.h"
+#include "tools/tool_test_argv.h"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include "tools/common/exit_code.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
-#include "tools/common/tool_argv.h"
+#include "tools/tool_test_argv.h"
 
 namespace {
 
