@@ -22,7 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 const cv::Scalar kBackground(255, 255, 255);
 const cv::Scalar kFill(228, 228, 228);
-const cv::Scalar kThin(110, 110, 240);         // red: smallest angle <= half the threshold
+const cv::Scalar kThin(110, 110, 240);        // red: smallest angle <= half the threshold
 const cv::Scalar kRatherThin(110, 195, 255);  // orange: <= the threshold
 const cv::Scalar kEdge(110, 110, 110);
 const cv::Scalar kBoundary(40, 40, 40);

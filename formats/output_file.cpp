@@ -43,7 +43,19 @@ void write_file_atomically(const std::string& path,
   if (path.empty()) throw OutputError(path, "empty output file name");
   const fs::path target(path);
   std::error_code ec;
-  if (fs::is_directory(target, ec)) throw OutputError(path, "is a directory");
+  const fs::file_type type = fs::status(target, ec).type();
+  if (type == fs::file_type::directory) throw OutputError(path, "is a directory");
+  if (type == fs::file_type::character || type == fs::file_type::fifo ||
+      type == fs::file_type::socket) {
+    // A device or pipe (/dev/null, /dev/stdout, a named pipe) cannot be replaced by a rename:
+    // write into it directly. There is no old content to protect.
+    std::ofstream out(target, std::ios::binary);
+    if (!out) throw OutputError(path, "cannot open: " + errno_text());
+    write(out);
+    out.flush();
+    if (!out) throw OutputError(path, "write failed: " + errno_text());
+    return;
+  }
   const fs::path temp = temporary_path_for(target);
 
   std::ofstream out(temp, std::ios::binary | std::ios::trunc);

@@ -8,8 +8,9 @@
 namespace morphkit {
 
 /// A machine-readable metrics report (JSON object), keys kept in insertion order so output is
-/// deterministic. A new report holds "version": 1 as its first key. Dotted keys create nested objects: set("source.min_angle", 12.5). Setting a key
-/// again replaces its value in place. The keys are each tool's to document (docs/formats.md).
+/// deterministic. A new report holds "version": 1 as its first key. Dotted keys create nested
+/// objects: set("source.min_angle", 12.5). Setting a key again replaces its value in place. The
+/// keys are each tool's to document (docs/formats.md).
 /// @throws InvalidInput from set() for an empty key part ("a..b") or a key below a non-object
 /// value.
 class Report {

@@ -525,7 +525,12 @@ CompatibleMesh compatible_triangulation(const Points2& P, const Points2& Q,
   CompatibleTriangulationStats& st = stats ? *stats : local_stats;
   st = {};
   Decomposer decomposer(Pc, Qc, options, st);
-  decomposer.run();
+  try {
+    decomposer.run();
+  } catch (const InvalidInput& e) {
+    // The inputs were validated above: a sub-polygon that fails is our failure, not the caller's.
+    throw SolverError(std::string("compatible triangulation failed: ") + e.what());
+  }
 
   const auto& ps = decomposer.positions(0);
   const auto& qs = decomposer.positions(1);

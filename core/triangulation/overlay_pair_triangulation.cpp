@@ -53,7 +53,7 @@ Vec2 map_point(const Vec2& g, const std::vector<Vec2>& domain, const std::vector
                const std::vector<std::array<int, 3>>& tris) {
   int best = 0;
   double best_min = -1e300;
-  Eigen::Vector3d best_w;
+  Eigen::Vector3d best_w = Eigen::Vector3d::Constant(1.0 / 3.0);
   for (int t = 0; t < static_cast<int>(tris.size()); ++t) {
     const auto& f = tris[t];
     const Eigen::Vector3d w = barycentric(g, domain[f[0]], domain[f[1]], domain[f[2]]);

@@ -2,6 +2,7 @@
 #include "formats/output_file.h"
 
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <stdexcept>
 
 #include "formats/format_test_support.h"
@@ -71,4 +72,14 @@ TEST_CASE("read_text_file: missing files and folders give one-line FormatErrors"
         scratch.dir() + ": is a directory");
   test::write_file(scratch.path("empty"), "");
   CHECK(read_text_file(scratch.path("empty")).empty());
+}
+
+TEST_CASE("write_file_atomically: a device is written into, never replaced") {
+  namespace fs = std::filesystem;
+  if (!fs::exists("/dev/null")) {
+    WARN("no /dev/null here; skipped");
+    return;
+  }
+  morphkit::write_file_atomically("/dev/null", [](std::ostream& out) { out << "discarded\n"; });
+  CHECK(fs::status("/dev/null").type() == fs::file_type::character);
 }

@@ -43,7 +43,8 @@ TEST_CASE("Report: doubles keep 10 significant digits and non-finite values beco
   report.set("d", NAN);
   report.set("e", 2.0);
   CHECK(report.to_json() ==
-        "{\n  \"version\": 1,\n  \"a\": 0.3,\n  \"b\": 3.141592654,\n  \"c\": 3.333333333e-21,\n  \"d\": null,\n"
+        "{\n  \"version\": 1,\n  \"a\": 0.3,\n  \"b\": 3.141592654,\n"
+        "  \"c\": 3.333333333e-21,\n  \"d\": null,\n"
         "  \"e\": 2.0\n}\n");
 }
 

@@ -15,11 +15,9 @@ CLI::Validator output_file() {
         if (path == "-") return {};
         if (path.empty()) return "an empty file name is not allowed";
         struct stat info {};
-        if (::stat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode)) return {};
-        throw OutputError(path, S_ISDIR(info.st_mode)
-                                    ? "is a folder, not a file"
-                                    : "is not a regular file and would be replaced (hint: write "
-                                      "to a file, or to - for stdout)");
+        if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+          throw OutputError(path, "is a folder, not a file");
+        return {};
       },
       "");
 }

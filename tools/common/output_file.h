@@ -4,10 +4,8 @@
 
 namespace morphkit::tools {
 
-/// Validator for output file arguments: accepts "-" (stdout), a new file, or an existing regular
-/// file. An existing non-regular file (/dev/null, a FIFO, a folder) throws OutputError (exit code
-/// 4): outputs are written to a temporary file renamed into place, which would replace a device
-/// node instead of writing to it.
+/// Validator for output file arguments: accepts "-" (stdout), a new or existing file, or a device
+/// or FIFO (written directly, see write_file_atomically()). A folder throws OutputError (exit 4).
 CLI::Validator output_file();
 
 }  // namespace morphkit::tools

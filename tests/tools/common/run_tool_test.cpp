@@ -145,14 +145,14 @@ TEST_CASE("input_file: a missing input is exit 3, not a usage error") {
             .code == 3);
 }
 
-TEST_CASE("output_file: a device or folder is refused with exit 4, a new file is fine") {
+TEST_CASE("output_file: a folder is refused with exit 4, a device or a new file is fine") {
   std::string path;
   const auto setup = [&](CLI::App& app) {
     app.add_option("OUT", path)->check(morphkit::tools::output_file());
   };
   CHECK(capture(
             {"/dev/null"}, [] { return 0; }, setup)
-            .code == 4);
+            .code == 0);
   CHECK(capture(
             {"/"}, [] { return 0; }, setup)
             .code == 4);
