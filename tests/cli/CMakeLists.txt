@@ -40,4 +40,9 @@ function(cli_test tool name)
   set_tests_properties("cli: ${tool}: ${name}" PROPERTIES LABELS "cli;${tool}")
 endfunction()
 
-include(ct_triangulate.cmake)
+# One file of cases per tool, named after it (ct_triangulate.cmake, ct_refine.cmake, ...).
+file(GLOB tool_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+list(REMOVE_ITEM tool_cases ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+foreach(cases ${tool_cases})
+  include(${cases})
+endforeach()
