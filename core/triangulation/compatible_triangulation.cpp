@@ -30,6 +30,8 @@ constexpr int kLinkChordTrials = 48;
 constexpr int kMaxLinks = 64;
 // How many of the best common diagonals by angle are also judged by clearance.
 constexpr size_t kClearanceTrials = 16;
+// How many of the best link paths are judged by whether their children need more Steiner points.
+constexpr size_t kSolvedTrials = 12;
 // Alternatives tried per sub-polygon pair when a subtree fails, and the total retry budget.
 constexpr size_t kAlternatives = 4;
 constexpr int kMaxRetries = 2000;
@@ -52,6 +54,7 @@ struct Split {
   std::vector<Vec2> bends;   // link path bends in path_polygon
   int links = 1;
   int progress = 0;          // 0: guaranteed to reduce the reflex count (see plan_node), 1: not
+  int solved = 0;            // vertices of children that have a Steiner-free solution
 };
 
 class Decomposer {
@@ -148,13 +151,13 @@ private:
       }
     }
     std::unique_ptr<PolygonVisibility> walker[2];
+    std::optional<SteinerFreeTable> table;  // Steiner-free solutions of the node's sub-polygons
     if (n <= options_.optimal_max_vertices && n > 3) {
-      auto tris = optimal_pair_triangulation(poly[0], poly[1], *walker_for(0, poly, walker),
-                                             *walker_for(1, poly, walker));
-      if (tris) {
+      table.emplace(poly[0], poly[1], *walker_for(0, poly, walker), *walker_for(1, poly, walker));
+      if (table->solvable(0, n - 1)) {
         ++stats_.leaves;
         ++stats_.optimal_leaves;
-        emit_triangles(node.ids, *tris);
+        emit_triangles(node.ids, table->triangles(0, n - 1));
         return true;
       }
     }
@@ -193,6 +196,7 @@ private:
     auto better = [&](const Split& x, const Split& y) {  // is x better than y? (symmetric ties)
       if (x.progress != y.progress) return x.progress < y.progress;
       if (x.links != y.links) return x.links < y.links;
+      if (x.solved != y.solved) return x.solved > y.solved;
       if (x.score != y.score) return x.score > y.score;
       const auto kx = std::minmax(node.ids[x.a], node.ids[x.b]);
       const auto ky = std::minmax(node.ids[y.a], node.ids[y.b]);
@@ -216,6 +220,10 @@ private:
         c.a = node.ids[a] < node.ids[b] ? a : b;
         c.b = node.ids[a] < node.ids[b] ? b : a;
         c.score = std::min(chord_score(0, a, b), chord_score(1, a, b));
+        if (table) {
+          if (table->solvable(c.a, c.b)) c.solved = std::max(c.solved, (c.b - c.a + n) % n + 1);
+          if (table->solvable(c.b, c.a)) c.solved = std::max(c.solved, (c.a - c.b + n) % n + 1);
+        }
         if (c.score > kMinSplitAngle) common_splits.push_back(c);
       }
     }
@@ -319,8 +327,61 @@ private:
         if (c.score > kMinSplitAngle && (c.progress == 0 || shrinks(c))) plan.splits.push_back(c);
       }
     }
+    // Among the best link paths, prefer those whose children need no further Steiner points.
     std::sort(plan.splits.begin(), plan.splits.end(), better);
+    if (n <= options_.optimal_max_vertices) {
+      for (size_t i = 0; i < plan.splits.size() && i < kSolvedTrials; ++i)
+        plan.splits[i].solved = solved_children(poly, plan.splits[i]);
+      std::sort(plan.splits.begin(), plan.splits.begin() + std::min(plan.splits.size(), kSolvedTrials),
+                better);
+    }
     return false;
+  }
+
+  // Vertices of the children of a link-path split that have Steiner-free solutions.
+  int solved_children(const std::vector<Vec2> (&poly)[2], const Split& split) const {
+    const auto steiner = link_steiner(poly, split);
+    int solved = 0;
+    for (int side = 0; side < 2; ++side) {
+      std::vector<Vec2> child[2];
+      for (int s = 0; s < 2; ++s) {
+        const int n = static_cast<int>(poly[s].size());
+        const int from = side == 0 ? split.a : split.b, to = side == 0 ? split.b : split.a;
+        for (int i = from;; i = (i + 1) % n) {
+          child[s].push_back(poly[s][i]);
+          if (i == to) break;
+        }
+        if (side == 0)
+          child[s].insert(child[s].end(), steiner[s].rbegin(), steiner[s].rend());
+        else
+          child[s].insert(child[s].end(), steiner[s].begin(), steiner[s].end());
+      }
+      const int m = static_cast<int>(child[0].size());
+      const SteinerFreeTable t(child[0], child[1], PolygonVisibility(child[0]), PolygonVisibility(child[1]));
+      if (t.solvable(0, m - 1)) solved += m;
+    }
+    return solved;
+  }
+
+  // The Steiner points of a link-path split in both polygons: the bends in the path polygon, and
+  // the same fractions of the polyline length along the straight chord (eq. 3.2).
+  static std::array<std::vector<Vec2>, 2> link_steiner(const std::vector<Vec2> (&poly)[2],
+                                                       const Split& split) {
+    const int path = split.path_polygon, straight = 1 - path;
+    std::vector<double> along{0.0};
+    Vec2 prev = poly[path][split.a];
+    for (const Vec2& p : split.bends) {
+      along.push_back(along.back() + (p - prev).norm());
+      prev = p;
+    }
+    const double total = along.back() + (poly[path][split.b] - prev).norm();
+    std::array<std::vector<Vec2>, 2> out;
+    out[path] = split.bends;
+    for (size_t k = 0; k < split.bends.size(); ++k) {
+      const double t = along[k + 1] / total;
+      out[straight].push_back((1.0 - t) * poly[straight][split.a] + t * poly[straight][split.b]);
+    }
+    return out;
   }
 
   // Smallest distance from segment p-q to a vertex of `poly` other than skip_a and skip_b, as a
@@ -399,24 +460,12 @@ private:
 
   std::vector<Node> split_by_link_path(const Node& node, const std::vector<Vec2> (&poly)[2],
                                        const Split& split) {
-    const int path = split.path_polygon, straight = 1 - path;
-    const int ga = node.ids[split.a], gb = node.ids[split.b];
-    // Bends go into the path polygon; the straight polygon gets them on its chord, at the same
-    // fraction of the polyline length (eq. 3.2).
-    std::vector<double> along{0.0};
-    Vec2 prev = poly[path][split.a];
-    for (const Vec2& p : split.bends) {
-      along.push_back(along.back() + (p - prev).norm());
-      prev = p;
-    }
-    const double total = along.back() + (poly[path][split.b] - prev).norm();
+    const auto positions = link_steiner(poly, split);
     std::vector<int> steiner;
     for (size_t k = 0; k < split.bends.size(); ++k) {
-      const double t = along[k + 1] / total;
-      const int g = static_cast<int>(pos_[0].size());
-      pos_[path].push_back(split.bends[k]);
-      pos_[straight].push_back((1.0 - t) * pos_[straight][ga] + t * pos_[straight][gb]);
-      steiner.push_back(g);
+      steiner.push_back(static_cast<int>(pos_[0].size()));
+      pos_[0].push_back(positions[0][k]);
+      pos_[1].push_back(positions[1][k]);
     }
     stats_.link_path_steiner += static_cast<int>(steiner.size());
     check_budget();

@@ -9,13 +9,33 @@
 
 namespace morphkit {
 
-/// The Steiner-free compatible triangulation of two corresponding polygons that maximises the
-/// smallest angle over both meshes, when one exists. Dynamic programming over the chords that are
-/// diagonals of both polygons (every compatible triangulation without Steiner points uses only
-/// those), O(n^3) time and O(n^2) memory.
-/// @param[in] p, q    #n counter-clockwise polygons, vertex i corresponds to vertex i
-/// @param[in] vp, vq  their visibility structures
-/// @return counter-clockwise triangles over 0..n-1, or nothing if no such triangulation exists.
+/// Steiner-free compatible triangulations of two corresponding polygons and of every sub-polygon
+/// cut off by a chord, maximising the smallest angle over both meshes. Dynamic programming over the
+/// chords that are diagonals of both polygons (every compatible triangulation without Steiner
+/// points uses only those): O(n^3) time, O(n^2) memory.
+class SteinerFreeTable {
+public:
+  /// @param[in] p, q    #n counter-clockwise polygons, vertex i corresponds to vertex i
+  /// @param[in] vp, vq  their visibility structures
+  SteinerFreeTable(const std::vector<Vec2>& p, const std::vector<Vec2>& q, const PolygonVisibility& vp,
+                   const PolygonVisibility& vq);
+
+  /// Best smallest angle (radians) over Steiner-free compatible triangulations of the sub-polygon
+  /// i, i+1, ..., j (indices mod n) closed by the chord j-i; 0 when there is none.
+  double value(int i, int j) const { return best_[i * n_ + length(i, j)]; }
+  bool solvable(int i, int j) const { return value(i, j) > 0; }
+  /// That triangulation (counter-clockwise triangles over 0..n-1). @pre solvable(i, j)
+  std::vector<std::array<int, 3>> triangles(int i, int j) const;
+  int size() const { return n_; }
+
+private:
+  int length(int i, int j) const { return (j - i + n_) % n_; }
+  int n_;
+  std::vector<double> best_;  // best_[i * n + L]: interval from i of L edges
+  std::vector<int> pick_;     // apex of the triangle on the closing chord
+};
+
+/// The whole pair's best Steiner-free compatible triangulation, or nothing if none exists.
 std::optional<std::vector<std::array<int, 3>>> optimal_pair_triangulation(
     const std::vector<Vec2>& p, const std::vector<Vec2>& q, const PolygonVisibility& vp,
     const PolygonVisibility& vq);
