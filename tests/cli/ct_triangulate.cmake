@@ -31,7 +31,7 @@ cli_test(${ct} "comb vs star, with --check"
   CHECK2 report @OUT@/report.json tool=\"ct-triangulate\" vertices steiner_points triangles
          source.min_angle source.pct_le_10 source.pct_le_15 source.pct_le_20 target.min_angle
          target.pct_le_10 target.pct_le_15 target.pct_le_20 mean_edge_deformation
-         stats.common_diagonal_splits stats.link_path_splits stats.leaves stats.optimal_leaves stats.link_path_steiner
+         stats.common_diagonal_splits stats.link_path_splits stats.leaves stats.optimal_leaves stats.overlay_leaves stats.link_path_steiner
          stats.interior_steiner seconds)
 cli_test(${ct} "unequal counts use automatic correspondence"
   ARGS ${P}/square.json ${P}/hexagon.json -o @OUT@/mesh.json --report @OUT@/report.json

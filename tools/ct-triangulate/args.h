@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/triangulation/compatible_triangulation.h"
 #include "formats/read_polygon.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
@@ -24,6 +25,7 @@ struct Args {
   std::string anchors;       ///< --anchors: anchor pairs JSON; "" uses no anchors
   int vertices = 0;  ///< --vertices: resample both to N; 0 keeps equal counts or uses the max
   SilhouetteOptions silhouette;  ///< --simplify, --threshold (defaults documented there)
+  CompatibleTriangulationOptions triangulation;  ///< --optimal-max, --max-steiner (defaults there)
   bool check = false;            ///< --check: also check the mesh as re-read from its JSON text
   int verbosity = 0;             ///< -v count
 };
@@ -69,6 +71,17 @@ inline void add_args(CLI::App& app, Args& a) {
                  "Silhouettes: grey level above which a pixel is inside the shape")
       ->type_name("T")
       ->check(CLI::Range(0, 255))
+      ->capture_default_str();
+  app.add_option("--optimal-max", a.triangulation.optimal_max_vertices,
+                 "Sub-polygon pairs up to this many vertices get the best Steiner-free "
+                 "triangulation when one exists (0: the thesis's greedy splits alone)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  app.add_option("--max-steiner", a.triangulation.max_steiner,
+                 "Fail (exit 1) rather than add more Steiner points than this")
+      ->type_name("N")
+      ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
   app.add_flag(
       "--check", a.check,

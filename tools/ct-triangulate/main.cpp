@@ -64,6 +64,7 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
   r.set("stats.link_path_splits", stats.link_path_splits);
   r.set("stats.leaves", stats.leaves);
   r.set("stats.optimal_leaves", stats.optimal_leaves);
+  r.set("stats.overlay_leaves", stats.overlay_leaves);
   r.set("stats.link_path_steiner", stats.link_path_steiner);
   r.set("stats.interior_steiner", stats.interior_steiner);
   r.set("seconds", seconds);  // wall time: the one non-deterministic field, never in the mesh JSON
@@ -91,7 +92,7 @@ int run(const Args& a) {
            (c.target_reversed ? ", target reversed" : "") +
            (c.method == "automatic" ? ", target shift " + std::to_string(c.target_shift) : ""));
 
-  CompatibleTriangulationOptions options;
+  CompatibleTriangulationOptions options = a.triangulation;
   CompatibleTriangulationStats stats;
   ProgressBar bar(log, "triangulating");
   options.progress = bar.callback();
