@@ -32,6 +32,8 @@ include(cgal)
 include(opencv)
 include(nlohmann_json)
 include(cli11)
+include(tinygltf)
+include(lbfgspp)
 
 add_subdirectory(core)
 add_subdirectory(formats)

@@ -1,7 +1,8 @@
 # morphkit::core: algorithms only (no I/O). CGAL is confined to triangulation/cdt_cgal.cpp:
-# it is the only file that includes a CGAL header (the link below is PRIVATE).
+# it is the only file that includes a CGAL header (the link below is PRIVATE). LBFGSpp (header-only)
+# serves the GP hyper-parameter fit in posture/.
 file(GLOB_RECURSE MORPHKIT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(morphkit_core STATIC ${MORPHKIT_CORE_SOURCES})
 add_library(morphkit::core ALIAS morphkit_core)
 target_include_directories(morphkit_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(morphkit_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_link_libraries(morphkit_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL LBFGSpp::LBFGSpp)

@@ -4,4 +4,5 @@ file(GLOB MORPHKIT_FORMATS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(morphkit_formats STATIC ${MORPHKIT_FORMATS_SOURCES})
 add_library(morphkit::formats ALIAS morphkit_formats)
 target_include_directories(morphkit_formats PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(morphkit_formats PUBLIC morphkit::core PRIVATE nlohmann_json::nlohmann_json morphkit_opencv)
+target_link_libraries(morphkit_formats PUBLIC morphkit::core
+  PRIVATE nlohmann_json::nlohmann_json morphkit_opencv TinyGLTF::TinyGLTF)

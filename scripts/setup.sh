@@ -9,7 +9,7 @@ build="${MORPHKIT_BUILD_DIR:-build}"
 
 packages=(cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev
   libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev
-  libopencv-imgcodecs-dev libbenchmark-dev)
+  libopencv-imgcodecs-dev libbenchmark-dev liblbfgspp-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -24,6 +24,23 @@ if ((${#missing[@]} > 0)); then
   "${sudo[@]}" apt-get update -qq
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
     --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The Khronos glTF-Validator (npm) checks arap-interp's glTF output in the CLI tests.
+if ! command -v npm >/dev/null 2>&1; then
+  missing_npm=(nodejs npm)
+  echo "setup: installing ${missing_npm[*]} (for the glTF validator)"
+  sudo=()
+  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+    --no-install-recommends "${missing_npm[@]}" >/dev/null
+fi
+if [[ ! -d "$build/npm/node_modules/gltf-validator" ]]; then
+  echo "setup: installing gltf-validator into $build/npm/"
+  mkdir -p "$build/npm"
+  npm install --prefix "$build/npm" --no-audit --no-fund --loglevel=error \
+    gltf-validator@2.0.0-dev.3.10 >/dev/null
 fi
 
 log="$build/setup.log"

@@ -111,7 +111,8 @@ RotationAssignment assign_rotations(const Triangles& F, const Eigen::VectorXd& b
         for (int g : adj.neighbours[f]) {
           if (visited[g]) continue;
           visited[g] = true;
-          if (std::abs(beta[g] - out.angles[f]) > kPi) out.angles[g] = wrap_near(beta[g], out.angles[f]);
+          if (std::abs(beta[g] - out.angles[f]) > kPi)
+            out.angles[g] = wrap_near(beta[g], out.angles[f]);
           if (!thin[g]) pending.push_back(g);
         }
       }
@@ -138,19 +139,6 @@ RotationAssignment assign_rotations(const Triangles& F, const Eigen::VectorXd& b
       next = steadiest(beta, [&](int f) { return !visited[f]; });
       if (next < 0) break;
       seed(next);
-    }
-    if (bfs) {
-      for (int f = 0; f < n; ++f) {
-        double sum = 0;
-        int count = 0;
-        for (int g : adj.neighbours[f]) {
-          if (!thin[g]) {
-            sum += out.angles[g];
-            ++count;
-          }
-        }
-        if (thin[f] && count > 0) out.angles[f] = wrap_near(beta[f], sum / count);
-      }
     }
   }
   for (int f = 0; f < n; ++f) {

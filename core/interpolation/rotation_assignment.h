@@ -44,10 +44,11 @@ struct RotationAssignment {
 /// Picks the multiple of 2 pi for each triangle's rotation angle (thesis 4.2.2, for bfs).
 /// Triangles are neighbours when they share an edge. bfs: from the start triangle, breadth first,
 /// a neighbour whose angle jumps by more than pi from the triangle that reached it is moved by the
-/// nearest multiple of 2 pi. A thin triangle is wrapped the same way (it keeps its own angle
-/// modulo 2 pi, finally against the mean of its non-thin neighbours) but is not enqueued, so its
-/// unreliable angle never propagates; a region reachable only through thin triangles is entered
-/// through one, as a last resort. Disconnected parts restart at their own smallest |beta|.
+/// nearest multiple of 2 pi. A thin triangle is wrapped the same way when reached (it keeps its
+/// own angle modulo 2 pi, so a region turned beyond pi does not leave it turning the other way)
+/// but is never enqueued, so its unreliable angle never propagates; a region reachable only through
+/// thin triangles is entered through one, as a last resort. Disconnected parts restart at their own
+/// smallest |beta|.
 /// @param F          #F by 3 triangles (indices only; orientation is not used).
 /// @param beta       #F naive angles in (-pi, pi] (radians).
 /// @param min_angle  #F smallest corner angle of each triangle in degrees (over both meshes).

@@ -4,6 +4,7 @@
 //   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
 //   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text)
 //   cli-check obj FILE --mesh MESH.json [--side source|target]
+//   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -13,8 +14,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/interpolation/frame_quality.h"
 #include "core/triangulation/check_compatible_mesh.h"
 #include "formats/json_compatible_mesh.h"
+#include "formats/json_morph_frames.h"
 #include "formats/read_polygon.h"
 
 namespace {
@@ -105,6 +108,32 @@ void check_obj(const std::string& file, const std::string& mesh_file, const std:
                                          std::to_string(mesh.triangles.rows()));
 }
 
+// Morph frames of `mesh_file`: same triangles and end meshes, end frames exact, at most
+// `max_inverted` inverted triangles in any frame (-1: not checked).
+void check_frames(const std::string& file, const std::string& mesh_file, int count,
+                  int max_inverted, bool rotations) {
+  const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);
+  std::ifstream in(file);
+  expect(bool(in), file + ": cannot open");
+  const morphkit::MorphFrames m = morphkit::read_morph_frames_json(in, file);
+  expect(m.triangles == mesh.triangles, file + ": triangles differ from " + mesh_file);
+  expect(m.source == mesh.source && m.target == mesh.target,
+         file + ": source or target differs from " + mesh_file);
+  expect(
+      count < 0 || static_cast<int>(m.frames.size()) == count,
+      file + ": " + std::to_string(m.frames.size()) + " frames, expected " + std::to_string(count));
+  for (std::size_t i = 0; i < m.frames.size(); ++i) {
+    const morphkit::MorphFrame& f = m.frames[i];
+    const std::string at = file + ": frame " + std::to_string(i) + ": ";
+    if (f.t == 0.0) expect(f.vertices == mesh.source, at + "t = 0 but not the source");
+    if (f.t == 1.0) expect(f.vertices == mesh.target, at + "t = 1 but not the target");
+    expect(!rotations || f.rotations.size() == mesh.triangles.rows(), at + "no rotations");
+    const int inverted = morphkit::frame_quality(mesh.source, f.vertices, mesh.triangles).inverted;
+    expect(max_inverted < 0 || inverted <= max_inverted,
+           at + std::to_string(inverted) + " inverted triangles");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,11 +156,20 @@ int main(int argc, char** argv) {
   obj->add_option("FILE", file)->required();
   obj->add_option("--mesh", mesh_file, "the compatible-mesh JSON written with it")->required();
   obj->add_option("--side", side)->check(CLI::IsMember({"source", "target"}));
+  int count = -1, max_inverted = -1;
+  bool rotations = false;
+  CLI::App* frames = app.add_subcommand("frames", "A morph-frames JSON made from a mesh");
+  frames->add_option("FILE", file)->required();
+  frames->add_option("--mesh", mesh_file, "the compatible-mesh JSON it was made from")->required();
+  frames->add_option("--count", count, "number of frames");
+  frames->add_option("--max-inverted", max_inverted, "inverted triangles allowed per frame");
+  frames->add_flag("--rotations", rotations, "every frame must have per-triangle rotations");
   CLI11_PARSE(app, argc, argv);
   try {
     if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
     if (report->parsed()) check_report(file, keys);
     if (obj->parsed()) check_obj(file, mesh_file, side);
+    if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);
   } catch (const std::exception& e) {
     std::cerr << "cli-check: " << e.what() << '\n';
     return 1;

@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/interpolation/arap_interpolator.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "core/geometry/vec2.h"
+
+namespace morphkit {
+namespace {
+
+using Mat2 = Eigen::Matrix2d;
+// Columns: the gradients of the three barycentric basis functions of a source triangle, so that
+// B_f = [v0 v1 v2] * G^T for any placement v of its vertices.
+using Gradients = Eigen::Matrix<double, 2, 3>;
+
+double corner_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return angle_between(b - a, c - a) * 180.0 / 3.14159265358979323846;
+}
+
+double min_angle_deg(const Points2& V, int a, int b, int c) {
+  const Vec2 p = V.row(a), q = V.row(b), r = V.row(c);
+  return std::min(
+      {corner_angle_deg(p, q, r), corner_angle_deg(q, r, p), corner_angle_deg(r, p, q)});
+}
+
+Mat2 edge_matrix(const Points2& V, int a, int b, int c) {
+  Mat2 E;
+  E.col(0) = (V.row(b) - V.row(a)).transpose();
+  E.col(1) = (V.row(c) - V.row(a)).transpose();
+  return E;
+}
+
+Mat2 rotation(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Mat2 R;
+  R << c, -s, s, c;
+  return R;
+}
+
+void check_mesh(const CompatibleMesh& mesh) {
+  const Eigen::Index n = mesh.source.rows();
+  if (mesh.target.rows() != n) {
+    throw InvalidInput("source has " + std::to_string(n) + " vertices but target has " +
+                       std::to_string(mesh.target.rows()));
+  }
+  if (mesh.triangles.rows() == 0) throw InvalidInput("mesh has no triangles");
+  if (mesh.triangles.minCoeff() < 0 || mesh.triangles.maxCoeff() >= n) {
+    throw InvalidInput("triangle vertex index out of range");
+  }
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
+    const int a = mesh.triangles(f, 0), b = mesh.triangles(f, 1), c = mesh.triangles(f, 2);
+    for (const auto& [V, name] : {std::pair{&mesh.source, "source"}, {&mesh.target, "target"}}) {
+      if (!(edge_matrix(*V, a, b, c).determinant() > 0)) {
+        throw InvalidInput("triangle " + std::to_string(f) + " is flipped or degenerate in the " +
+                           name + " mesh");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+struct ArapInterpolator::Impl {
+  CompatibleMesh mesh;
+  ArapOptions options;
+  RotationAssignment assignment;
+  std::vector<Gradients> gradients;
+  std::vector<Mat2> stretch;  // S_f, symmetric positive definite
+  Eigen::VectorXd weights;    // centroid weights w_i
+  int fixed = 0;              // the vertex eliminated from the system
+  std::vector<int> reduced;   // vertex -> unknown index, -1 for the fixed vertex
+  Eigen::VectorXd coupling;   // column of L at the fixed vertex, without its row
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  mutable Eigen::Matrix<double, Eigen::Dynamic, 2> rhs, reduced_rhs;
+};
+
+ArapInterpolator::ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  check_mesh(mesh);
+  Impl& m = *impl_;
+  m.mesh = mesh;
+  m.options = options;
+  const int nv = static_cast<int>(mesh.source.rows());
+  const int nf = static_cast<int>(mesh.triangles.rows());
+  if (options.anchor < -1 || options.anchor >= nv) {
+    throw InvalidInput("anchor vertex " + std::to_string(options.anchor) + " out of range [0, " +
+                       std::to_string(nv - 1) + "]");
+  }
+  Eigen::VectorXd beta(nf), min_angle(nf);
+  m.gradients.resize(nf);
+  m.stretch.resize(nf);
+  m.weights = Eigen::VectorXd::Zero(nv);
+  for (int f = 0; f < nf; ++f) {
+    const int a = mesh.triangles(f, 0), b = mesh.triangles(f, 1), c = mesh.triangles(f, 2);
+    const Mat2 P = edge_matrix(mesh.source, a, b, c);
+    const Mat2 Pinv = P.inverse();
+    const Mat2 A = edge_matrix(mesh.target, a, b, c) * Pinv;
+    // 2D polar decomposition: the closest rotation to A turns by atan2(c - b, a + d); det A > 0
+    // makes S = R^T A symmetric positive definite.
+    beta[f] = std::atan2(A(1, 0) - A(0, 1), A(0, 0) + A(1, 1));
+    m.stretch[f] = rotation(beta[f]).transpose() * A;
+    m.stretch[f](0, 1) = m.stretch[f](1, 0) = 0.5 * (m.stretch[f](0, 1) + m.stretch[f](1, 0));
+    m.gradients[f].col(1) = Pinv.row(0).transpose();
+    m.gradients[f].col(2) = Pinv.row(1).transpose();
+    m.gradients[f].col(0) = -m.gradients[f].col(1) - m.gradients[f].col(2);
+    min_angle[f] =
+        std::min(min_angle_deg(mesh.source, a, b, c), min_angle_deg(mesh.target, a, b, c));
+    const double area = 0.5 * P.determinant();
+    for (int k = 0; k < 3; ++k) m.weights[mesh.triangles(f, k)] += area;
+  }
+  m.weights /= m.weights.sum();
+  m.assignment = assign_rotations(mesh.triangles, beta, min_angle, options.rotation);
+  if (options.method == InterpolationMethod::linear) {
+    m.assignment = RotationAssignment{Eigen::VectorXd::Zero(nf)};
+    return;
+  }
+
+  m.fixed = options.anchor >= 0 ? options.anchor : 0;
+  m.reduced.assign(nv, -1);
+  for (int i = 0, k = 0; i < nv; ++i) {
+    if (i != m.fixed) m.reduced[i] = k++;
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  m.coupling = Eigen::VectorXd::Zero(nv - 1);
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Matrix3d local = m.gradients[f].transpose() * m.gradients[f];
+    for (int i = 0; i < 3; ++i) {
+      const int ri = m.reduced[mesh.triangles(f, i)];
+      if (ri < 0) continue;
+      for (int j = 0; j < 3; ++j) {
+        const int rj = m.reduced[mesh.triangles(f, j)];
+        if (rj >= 0) {
+          entries.emplace_back(ri, rj, local(i, j));
+        } else {
+          m.coupling[ri] += local(i, j);
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> L(nv - 1, nv - 1);
+  L.setFromTriplets(entries.begin(), entries.end());
+  m.solver.compute(L);
+  if (m.solver.info() != Eigen::Success) {
+    throw SolverError("ARAP normal matrix factorisation failed (is the mesh connected?)");
+  }
+  m.rhs.resize(nv, 2);
+}
+
+ArapInterpolator::~ArapInterpolator() = default;
+ArapInterpolator::ArapInterpolator(ArapInterpolator&&) noexcept = default;
+ArapInterpolator& ArapInterpolator::operator=(ArapInterpolator&&) noexcept = default;
+
+Points2 ArapInterpolator::evaluate(double t) const {
+  Points2 out;
+  evaluate(t, out);
+  return out;
+}
+
+void ArapInterpolator::evaluate(double t, Points2& out) const {
+  if (!(t >= 0.0 && t <= 1.0)) {
+    throw InvalidInput("time " + std::to_string(t) + " outside [0, 1]");
+  }
+  const Impl& m = *impl_;
+  // Exact end frames by construction, whatever the rounding of the solve.
+  if (t == 0.0) {
+    out = m.mesh.source;
+    return;
+  }
+  if (t == 1.0) {
+    out = m.mesh.target;
+    return;
+  }
+  const Points2 straight = (1.0 - t) * m.mesh.source + t * m.mesh.target;
+  if (m.options.method == InterpolationMethod::linear) {
+    out = straight;
+    return;
+  }
+  const int nv = static_cast<int>(m.mesh.source.rows());
+  m.rhs.setZero(nv, 2);
+  const Mat2 I = Mat2::Identity();
+  for (Eigen::Index f = 0; f < m.mesh.triangles.rows(); ++f) {
+    const Mat2 At = rotation(t * m.assignment.angles[f]) * ((1.0 - t) * I + t * m.stretch[f]);
+    // d/dv of ||V G^T - At||^2 gives G^T-weighted rows: rhs_i += At * g_i.
+    const Eigen::Matrix<double, 2, 3> contribution = At * m.gradients[f];
+    for (int k = 0; k < 3; ++k)
+      m.rhs.row(m.mesh.triangles(f, k)) += contribution.col(k).transpose();
+  }
+  const Eigen::RowVector2d fixed_at = straight.row(m.fixed);
+  m.reduced_rhs.resize(nv - 1, 2);
+  for (int i = 0; i < nv; ++i) {
+    if (m.reduced[i] >= 0) m.reduced_rhs.row(m.reduced[i]) = m.rhs.row(i);
+  }
+  m.reduced_rhs -= m.coupling * fixed_at;
+  const Eigen::Matrix<double, Eigen::Dynamic, 2> x = m.solver.solve(m.reduced_rhs);
+  if (m.solver.info() != Eigen::Success) throw SolverError("ARAP back-substitution failed");
+  out.resize(nv, 2);
+  for (int i = 0; i < nv; ++i) out.row(i) = m.reduced[i] >= 0 ? x.row(m.reduced[i]) : fixed_at;
+  if (m.options.anchor < 0) {
+    const Eigen::RowVector2d shift = m.weights.transpose() * (straight - out);
+    out.rowwise() += shift;
+  }
+}
+
+Eigen::VectorXd ArapInterpolator::rotations(double t) const { return t * impl_->assignment.angles; }
+
+const RotationAssignment& ArapInterpolator::rotation_assignment() const {
+  return impl_->assignment;
+}
+
+Points2 arap_interpolate(const CompatibleMesh& mesh, double t, const ArapOptions& options) {
+  return ArapInterpolator(mesh, options).evaluate(t);
+}
+
+}  // namespace morphkit

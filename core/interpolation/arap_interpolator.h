@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// As-rigid-as-possible interpolation of a compatible mesh pair (thesis 4.1.3, Alexa, Cohen-Or and
+/// Levin 2000).
+#include <Eigen/Core>
+#include <memory>
+
+#include "core/interpolation/rotation_assignment.h"
+#include "core/triangulation/compatible_mesh.h"
+
+namespace morphkit {
+
+enum class InterpolationMethod {
+  arap,    ///< rigid interpolation, thesis eq. 4.10
+  linear,  ///< each vertex on a straight line: (1 - t) source + t target (baseline)
+};
+
+/// Options of ArapInterpolator and arap_interpolate(); defaults are the arap-interp defaults.
+struct ArapOptions {
+  InterpolationMethod method = InterpolationMethod::arap;
+  RotationAssignmentOptions rotation;  ///< how the per-triangle angles beta are chosen
+  /// Translation, which eq. 4.10 leaves free. -1 (default): the area-weighted centroid
+  /// sum_i w_i v_i moves on a straight line, w_i = (sum of the source areas of the triangles at
+  /// vertex i) / (3 * source area), the same weights at every t, so the frame is the energy
+  /// minimiser translated. K >= 0: vertex K moves on a straight line from source to target.
+  int anchor = -1;
+};
+
+/// Factorises once, then evaluates any t in [0, 1]. Per triangle f the affine map A_f from the
+/// source to the target triangle is split by polar decomposition, A_f = R(beta_f) S_f, and
+/// A_f(t) = R(t beta_f) ((1 - t) I + t S_f); the vertices V(t) minimise
+/// sum_f || B_f(t) - A_f(t) ||_F^2 (eq. 4.10, unweighted), where B_f(t) maps the source triangle
+/// onto the triangle of V(t). The normal matrix (a #V by #V Laplacian without the fixed vertex)
+/// is factorised by SimplicialLDLT; each evaluate() is one right-hand side and back-substitution.
+/// evaluate(0) and evaluate(1) return the source and target verbatim.
+class ArapInterpolator {
+public:
+  /// @param mesh  a compatible mesh, every triangle counter-clockwise with positive area in both.
+  /// @throws InvalidInput for size mismatch, an index out of range, a triangle with non-positive
+  ///   area in source or target, an anchor or start triangle out of range.
+  /// @throws SolverError if the factorisation fails (e.g. a mesh in several pieces).
+  explicit ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions& options = {});
+  ~ArapInterpolator();
+  ArapInterpolator(ArapInterpolator&&) noexcept;
+  ArapInterpolator& operator=(ArapInterpolator&&) noexcept;
+
+  /// #V by 2 vertex positions at time t. @throws InvalidInput if t is not in [0, 1].
+  Points2 evaluate(double t) const;
+  /// Same, into `out` (resized), for repeated use without reallocating.
+  void evaluate(double t, Points2& out) const;
+  /// #F per-triangle rotation angles at time t: t * beta (radians; zero for linear).
+  Eigen::VectorXd rotations(double t) const;
+  /// The assigned angles beta and their statistics.
+  const RotationAssignment& rotation_assignment() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-off ArapInterpolator(mesh, options).evaluate(t).
+Points2 arap_interpolate(const CompatibleMesh& mesh, double t, const ArapOptions& options = {});
+
+}  // namespace morphkit

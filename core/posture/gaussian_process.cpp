@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/posture/gaussian_process.h"
+
+#include <LBFGSB.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+
+#include "core/errors.h"
+#include "core/posture/gp_log_marginal_likelihood.h"
+
+namespace morphkit {
+namespace {
+
+GpHyperparameters from_log(const Eigen::VectorXd& p) {
+  GpHyperparameters h;
+  h.theta0 = std::exp(p[0]);
+  h.theta1 = std::exp(p[1]);
+  h.beta = std::exp(p[2]);
+  h.w = p.tail(p.size() - 3).array().exp();
+  return h;
+}
+
+// -LML and its gradient for the minimiser; remembers the best point, because a failed line
+// search (LBFGSpp throws) must still leave us with the best parameters seen.
+struct Objective {
+  Objective(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) : X(x), Y(y) {}
+  const Eigen::MatrixXd& X;
+  const Eigen::MatrixXd& Y;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_p;
+  int evaluations = 0;
+
+  double operator()(const Eigen::VectorXd& p, Eigen::VectorXd& grad) {
+    ++evaluations;
+    try {
+      Eigen::VectorXd g;
+      const double lml = gp_log_marginal_likelihood(X, Y, from_log(p), &g);
+      if (!std::isfinite(lml) || !g.allFinite()) throw SolverError("non-finite likelihood");
+      grad = -g;
+      if (-lml < best) best = -lml, best_p = p;
+      return -lml;
+    } catch (const SolverError&) {
+      grad.setZero(p.size());
+      return std::numeric_limits<double>::max() / 4;
+    }
+  }
+};
+
+}  // namespace
+
+GaussianProcess::GaussianProcess(Eigen::MatrixXd X, Eigen::MatrixXd Y, GpHyperparameters h)
+    : X_(std::move(X)), Y_(std::move(Y)), h_(std::move(h)) {
+  if (X_.rows() < 1 || Y_.rows() != X_.rows() || h_.w.size() != X_.cols()) {
+    throw InvalidInput("GaussianProcess: mismatched shapes");
+  }
+  Eigen::MatrixXd K = gp_kernel(X_, X_, h_);
+  K.diagonal().array() += 1.0 / h_.beta;
+  const Eigen::LLT<Eigen::MatrixXd> llt(K);
+  if (llt.info() != Eigen::Success)
+    throw SolverError("GP covariance matrix is not positive definite");
+  L_ = llt.matrixL();
+  alpha_ = llt.solve(Y_);
+}
+
+GaussianProcess GaussianProcess::fit(Eigen::MatrixXd X, Eigen::MatrixXd Y,
+                                     const GpFitOptions& options, GpFitStats* stats) {
+  const Eigen::Index n = X.rows(), d = X.cols();
+  if (n < 1 || Y.rows() != n) throw InvalidInput("GaussianProcess::fit: mismatched shapes");
+  // Data-driven start: signal variance from the targets, length scales from the input spread.
+  const Eigen::RowVectorXd y_mean = Y.colwise().mean();
+  const double y_var = std::max((Y.rowwise() - y_mean).array().square().mean(), 1e-8);
+  const Eigen::RowVectorXd x_var =
+      (X.rowwise() - X.colwise().mean()).array().square().colwise().mean();
+  Eigen::VectorXd p(3 + d), lb(3 + d), ub(3 + d);
+  p[0] = std::log(y_var);
+  p[1] = std::log(std::max(y_mean.squaredNorm() / Y.cols(), 1e-6));
+  p[2] = std::log(10.0 / y_var);
+  for (Eigen::Index k = 0; k < d; ++k) p[3 + k] = std::log(1.0 / std::max(d * x_var[k], 1e-4));
+  // Bounds: variances 1e-10..10 m^2, noise std 0.1 mm..1 m, length scales 1 mm..100 m.
+  lb << std::log(1e-10), std::log(1e-10), std::log(1.0),
+      Eigen::VectorXd::Constant(d, std::log(1e-4));
+  ub << std::log(10.0), std::log(10.0), std::log(1e8), Eigen::VectorXd::Constant(d, std::log(1e6));
+  p = p.cwiseMax(lb).cwiseMin(ub);
+
+  Objective objective(X, Y);
+  LBFGSpp::LBFGSBParam<double> param;
+  param.max_iterations = options.max_iterations;
+  param.epsilon = options.epsilon;
+  param.max_linesearch = 30;
+  LBFGSpp::LBFGSBSolver<double> solver(param);
+  double fx = 0;
+  int iterations = 0;
+  try {
+    iterations = solver.minimize(objective, p, fx, lb, ub);
+  } catch (const std::exception&) {
+    iterations = options.max_iterations;  // line search gave up: keep the best point seen
+  }
+  if (objective.best_p.size() == 0) throw SolverError("GP fit: no valid hyper-parameters found");
+  GaussianProcess gp(std::move(X), std::move(Y), from_log(objective.best_p));
+  if (stats) {
+    stats->log_likelihood = -objective.best;
+    stats->iterations = iterations;
+  }
+  return gp;
+}
+
+GaussianProcess GaussianProcess::from_parts(Eigen::MatrixXd X, Eigen::MatrixXd Y,
+                                            GpHyperparameters h, Eigen::MatrixXd L,
+                                            Eigen::MatrixXd alpha) {
+  const Eigen::Index n = X.rows();
+  if (n < 1 || Y.rows() != n || h.w.size() != X.cols() || L.rows() != n || L.cols() != n ||
+      alpha.rows() != n || alpha.cols() != Y.cols()) {
+    throw InvalidInput("GaussianProcess: stored shapes do not match");
+  }
+  if (!(h.theta0 > 0) || !(h.theta1 >= 0) || !(h.beta > 0) || !(h.w.array() > 0).all() ||
+      !(L.diagonal().array() > 0).all()) {
+    throw InvalidInput("GaussianProcess: hyper-parameters and Cholesky diagonal must be positive");
+  }
+  GaussianProcess gp;
+  gp.X_ = std::move(X);
+  gp.Y_ = std::move(Y);
+  gp.h_ = std::move(h);
+  gp.L_ = std::move(L);
+  gp.alpha_ = std::move(alpha);
+  return gp;
+}
+
+void GaussianProcess::predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean,
+                              double* variance) const {
+  const Eigen::RowVectorXd k = gp_kernel(x, X_, h_);
+  if (mean) *mean = k * alpha_;
+  if (variance) {
+    const Eigen::VectorXd v = L_.triangularView<Eigen::Lower>().solve(k.transpose());
+    *variance = std::max(h_.theta0 + h_.theta1 - v.squaredNorm(), 0.0);
+  }
+}
+
+}  // namespace morphkit

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/refinement/compatible_refinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "core/errors.h"
+#include "core/refinement/refinement_mesh.h"
+
+namespace morphkit {
+namespace {
+
+// A mesh reaches its target when its smallest angle is within this of it (degrees): the corner
+// limit is computed from the same triangle corners, so only rounding separates them.
+constexpr double kReachedSlack = 1e-9;
+// Rounds without a new best mesh before the refinement gives up ("no operation improves").
+constexpr int kPatience = 80;
+// Steps along a longest-edge propagation path before splitting where it stands.
+constexpr int kMaxPathSteps = 64;
+// Rounds between two attempts at remap().
+constexpr int kRemapEvery = 20;
+constexpr int kPathSide = -1;
+
+struct Score {
+  bool edges_ok = true;
+  double worst = 0.0;  // smaller of the two meshes' min angle / target, capped at 1
+  double sum = 0.0;
+  bool operator>(const Score& o) const {
+    if (edges_ok != o.edges_ok) return edges_ok;
+    if (worst != o.worst) return worst > o.worst + 1e-12;
+    return sum > o.sum + 1e-12;
+  }
+};
+
+double edge_length(const RefinementMesh& m, int side, int a, int b) {
+  return (m.position(side, a) - m.position(side, b)).norm();
+}
+
+// Longest edge (a, b) of triangle t in one mesh, or for side -1 by the product of its lengths in
+// both (the length in their geometric-mean metric, the compromise both meshes can share).
+std::pair<int, int> longest_edge(const RefinementMesh& m, int side, int t) {
+  const auto& tri = m.triangle(t);
+  int best = 0;
+  double len = -1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double l = side < 0 ? edge_length(m, 0, tri[k], tri[(k + 1) % 3]) *
+                                    edge_length(m, 1, tri[k], tri[(k + 1) % 3])
+                              : edge_length(m, side, tri[k], tri[(k + 1) % 3]);
+    if (l > len) {
+      len = l;
+      best = k;
+    }
+  }
+  return {tri[best], tri[(best + 1) % 3]};
+}
+
+class Refiner {
+public:
+  Refiner(const CompatibleMesh& input, const CompatibleRefinementOptions& o)
+      : options_(o), mesh_(input) {
+    for (int side = 0; side < 2; ++side) {
+      result_.corner_limit[side] = mesh_.corner_limit(side);
+      result_.target_angle[side] = std::min(o.min_angle_deg, result_.corner_limit[side]);
+    }
+    for (int side = 0; side < 2; ++side) {
+      // Each mesh keeps at least its own input minimum (or its target, if that is lower), which
+      // implies the promised floor on the minimum over both.
+      floor_[side] = std::min(mesh_.min_angle(side), result_.target_angle[side]);
+      mesh_.set_smoothing_goal(side, result_.target_angle[side]);
+    }
+    steiner_budget_ = mesh_.num_steiner() + o.max_steiner;
+  }
+
+  CompatibleRefinementResult run() {
+    RefinementMesh best = mesh_;
+    Score best_score = score();
+    result_.flips += mesh_.flip_all();
+    result_.moves += mesh_.smooth_all();
+    result_.flips += mesh_.flip_all();
+    remap();
+    int since_best = 0;
+    for (;;) {
+      const Score s = score();
+      if (s > best_score && mesh_.min_angle(0) >= floor_[0] && mesh_.min_angle(1) >= floor_[1]) {
+        best = mesh_;
+        best_score = s;
+        since_best = 0;
+      }
+      if (options_.progress) options_.progress(std::clamp(best_score.worst, 0.0, 1.0));
+      if (s.edges_ok && s.worst >= 1.0) {
+        result_.stop_reason = "target met";
+        break;
+      }
+      if (since_best >= kPatience) {
+        result_.stop_reason = "no operation improves";
+        break;
+      }
+      if (mesh_.num_steiner() >= steiner_budget_) {
+        result_.stop_reason = "Steiner limit";
+        break;
+      }
+      if (result_.iterations >= options_.max_iterations) {
+        result_.stop_reason = "iteration limit";
+        break;
+      }
+      ++result_.iterations;
+      ++since_best;
+      if (!s.edges_ok) {
+        const auto [a, b] = too_long_edge();
+        const int v = split(a, b);
+        if (v >= 0) mesh_.improve_around(v, &result_.flips, &result_.moves);
+      } else {
+        const int v = refine_worst();
+        if (v >= 0) mesh_.improve_around(v, &result_.flips, &result_.moves);
+      }
+      if (result_.iterations % kRemapEvery == 0) remap();
+    }
+    result_.target_met = best_score.edges_ok && best_score.worst >= 1.0;
+    result_.mesh = best.mesh();
+    return result_;
+  }
+
+private:
+  bool splittable(int a, int b) const {
+    if (!options_.keep_boundary) return true;
+    const auto t = mesh_.edge_triangles(a, b);
+    return t[0] >= 0 && t[1] >= 0;
+  }
+
+  // Longest edge over both meshes longer than max_edge, or (-1, -1).
+  std::pair<int, int> too_long_edge() const {
+    std::pair<int, int> best{-1, -1};
+    double len = options_.max_edge;
+    if (len <= 0.0) return best;
+    for (int t = 0; t < mesh_.num_triangles(); ++t) {
+      const auto& tri = mesh_.triangle(t);
+      for (int k = 0; k < 3; ++k) {
+        const int a = tri[k], b = tri[(k + 1) % 3];
+        const double l = std::max(edge_length(mesh_, 0, a, b), edge_length(mesh_, 1, a, b));
+        if (l > len && splittable(a, b)) {
+          len = l;
+          best = {a, b};
+        }
+      }
+    }
+    return best;
+  }
+
+  Score score() const {
+    Score s;
+    s.edges_ok = too_long_edge().first < 0;
+    s.worst = 1.0;
+    for (int side = 0; side < 2; ++side) {
+      const double m = mesh_.min_angle(side), target = result_.target_angle[side];
+      const double r = m >= target - kReachedSlack ? 1.0 : m / target;
+      s.worst = std::min(s.worst, r);
+      s.sum += r;
+    }
+    return s;
+  }
+
+  // The mesh further below its target copies the other's shapes when that helps (a global move
+  // that local smoothing cannot make), then everything is smoothed and flipped again.
+  void remap() {
+    const int worse = mesh_.min_angle(0) / result_.target_angle[0] <
+                              mesh_.min_angle(1) / result_.target_angle[1] ? 0 : 1;
+    if (!mesh_.remap_interior(1 - worse)) return;
+    ++result_.remaps;
+    result_.moves += mesh_.smooth_all(2);
+    result_.flips += mesh_.flip_all();
+  }
+
+  int split(int a, int b) {
+    const bool boundary = mesh_.edge_triangles(a, b)[0] < 0 || mesh_.edge_triangles(a, b)[1] < 0;
+    const int v = mesh_.split_edge(a, b);
+    if (v >= 0) {
+      ++result_.splits;
+      result_.boundary_splits += boundary;
+    }
+    return v;
+  }
+
+  // One step for the triangle farthest below its mesh's target: a flip of one of its edges that
+  // pays off after smoothing, else Rivara's longest-edge propagation path (lengths in the
+  // geometric-mean metric of both meshes) and the midpoint of its terminal edge, in both meshes.
+  int refine_worst() {
+    int worst_t = -1;
+    double worst = 2.0;
+    for (int t = 0; t < mesh_.num_triangles(); ++t) {
+      for (int side = 0; side < 2; ++side) {
+        const double r = mesh_.triangle_min_angle(side, t) / result_.target_angle[side];
+        if (r < worst) {
+          worst = r;
+          worst_t = t;
+        }
+      }
+    }
+    if (worst_t < 0) return -1;
+    // A flip that pays off once its vertices are smoothed costs no Steiner point: try it first.
+    const auto tri = mesh_.triangle(worst_t);
+    for (int k = 0; k < 3; ++k) {
+      if (mesh_.try_flip_and_smooth(tri[k], tri[(k + 1) % 3])) {
+        ++result_.flips;
+        return tri[k];
+      }
+    }
+    int t = worst_t;
+    for (int step = 0; step < kMaxPathSteps; ++step) {
+      const auto [a, b] = longest_edge(mesh_, kPathSide, t);
+      const int across = mesh_.edge_triangles(b, a)[0];
+      if (across < 0) {
+        if (splittable(a, b)) return split(a, b);
+        break;
+      }
+      const auto [c, d] = longest_edge(mesh_, kPathSide, across);
+      if ((c == b && d == a) || (c == a && d == b)) return split(a, b);
+      t = across;
+    }
+    const int v = mesh_.insert_in_triangle(t, {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0});
+    result_.insertions += v >= 0;
+    return v;
+  }
+
+  CompatibleRefinementOptions options_;
+  RefinementMesh mesh_;
+  CompatibleRefinementResult result_;
+  double floor_[2] = {0.0, 0.0};
+  int steiner_budget_ = 0;
+};
+
+}  // namespace
+
+CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
+                                                  const CompatibleRefinementOptions& options) {
+  if (!(options.min_angle_deg > 0.0 && options.min_angle_deg < 60.0))
+    throw InvalidInput("min_angle_deg must be in (0, 60)");
+  if (options.max_steiner < 0) throw InvalidInput("max_steiner must not be negative");
+  if (!(options.max_edge >= 0.0)) throw InvalidInput("max_edge must not be negative");
+  if (options.max_iterations < 0) throw InvalidInput("max_iterations must not be negative");
+  return Refiner(mesh, options).run();
+}
+
+}  // namespace morphkit

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <functional>
+#include <string>
+
+#include "core/triangulation/compatible_mesh.h"
+
+namespace morphkit {
+
+/// Options of refine_compatible_mesh(); each default is the documented ct-refine default.
+struct CompatibleRefinementOptions {
+  /// Target smallest angle in degrees, per mesh capped by that mesh's corner limit (the smallest
+  /// boundary corner angle, which bounds any triangulation's minimum angle). Default 20.
+  double min_angle_deg = 20.0;
+  /// Most Steiner points the refinement may add (on top of those already in the mesh). Default
+  /// 5000.
+  int max_steiner = 5000;
+  /// Edges longer than this in either mesh (mesh units) are split first; 0 = no limit. Default 0.
+  double max_edge = 0.0;
+  /// Most refinement rounds (one insertion, then local flips and smoothing each). Default 5000.
+  int max_iterations = 5000;
+  /// Never split boundary edges (the boundary keeps exactly its vertices). Default false.
+  bool keep_boundary = false;
+  /// Optional progress callback, fraction in [0, 1].
+  std::function<void(double)> progress;
+};
+
+/// What refine_compatible_mesh() returns.
+struct CompatibleRefinementResult {
+  CompatibleMesh mesh;        ///< the refined mesh (valid, see the guarantees below)
+  std::string stop_reason;    ///< "target met", "no operation improves", "iteration limit",
+                              ///< or "Steiner limit"
+  double target_angle[2]{};   ///< per mesh (source, target): min(min_angle_deg, corner limit)
+  double corner_limit[2]{};   ///< per mesh: smallest boundary corner angle, degrees
+  bool target_met = false;    ///< both meshes reach their target angle (and max_edge holds)
+  int flips = 0;              ///< edge flips applied
+  int splits = 0;             ///< edge midpoints inserted (interior and boundary)
+  int boundary_splits = 0;    ///< of which on boundary edges
+  int insertions = 0;         ///< interior points inserted in a triangle
+  int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
+  int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)
+  int iterations = 0;         ///< refinement rounds run
+};
+
+/// Refines both meshes of a compatible pair together (thesis 3.4, after Surazhsky-Gotsman 2004):
+/// edge flips that keep the quadrilateral strictly convex in both meshes and raise the smallest
+/// angle over both; smoothing of interior vertices in each mesh (angle-based and area-based);
+/// then rounds that split the longest edge on the longest-edge propagation path of the worst
+/// triangle (relative to its mesh's target; midpoints in both meshes, boundary edges included
+/// unless keep_boundary) or, for a boundary edge under keep_boundary, insert its centroid,
+/// followed by local flips and smoothing. The best mesh seen (by the worse of the two meshes'
+/// angle-to-target ratios, then their sum) is returned.
+/// Every 20 rounds the mesh further below its target may also be re-placed whole by the mean
+/// value coordinates of the other (thesis 3.3.2), kept only if valid and better.
+/// Guarantees: the result passes check_compatible_mesh(); its smallest angle over both meshes is
+/// at least the input's, and each mesh's is at least min(its input minimum, its target); the
+/// vertices of the input keep their indices (input boundary vertices never move, the others may);
+/// the run is deterministic.
+/// @throws InvalidInput if `mesh` fails check_compatible_mesh() or an option is out of range
+///   (min_angle_deg outside (0, 60), negative max_steiner, max_edge or max_iterations).
+CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
+                                                  const CompatibleRefinementOptions& options = {});
+
+}  // namespace morphkit

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/geometry/vec2.h"
+#include "core/triangulation/compatible_mesh.h"
+
+namespace morphkit {
+
+/// A compatible mesh pair open to the local operations of refinement (thesis 3.4, after
+/// Surazhsky-Gotsman 2004): edge flips, edge splits, point insertion and vertex smoothing, each
+/// applied to both meshes at once so that they keep one connectivity. Every operation either keeps
+/// every triangle counter-clockwise with positive area in both meshes or leaves the mesh unchanged,
+/// so a valid input stays valid (check_compatible_mesh()) after any sequence of them.
+/// Angles are in degrees; `side` 0 is the source mesh, 1 the target mesh.
+class RefinementMesh {
+public:
+  /// @throws InvalidInput with the problem of check_compatible_mesh() if `mesh` is not valid.
+  explicit RefinementMesh(const CompatibleMesh& mesh);
+
+  CompatibleMesh mesh() const;
+  int num_vertices() const { return static_cast<int>(pos_[0].size()); }
+  int num_triangles() const { return static_cast<int>(tris_.size()); }
+  int num_steiner() const { return num_vertices() - num_input_; }
+  const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
+  const Vec2& position(int side, int v) const { return pos_[side][v]; }
+  bool is_boundary_vertex(int v) const { return on_boundary_[v] != 0; }
+
+  /// Smallest triangle angle of one mesh.
+  double min_angle(int side) const;
+  /// The three angles of triangle t in one mesh (at its vertices 0, 1, 2).
+  std::array<double, 3> triangle_angles(int side, int t) const;
+  /// Smallest angle of triangle t in one mesh.
+  double triangle_min_angle(int side, int t) const;
+  /// Corner limit of one mesh: the smallest interior angle of its boundary polygon. Every
+  /// triangulation that keeps the boundary vertices has a minimum angle at most this.
+  double corner_limit(int side) const;
+
+  /// Flips the interior edge a-b when the quadrilateral around it is strictly convex in both
+  /// meshes and the sorted angles of its two triangles over both meshes improve lexicographically
+  /// (the smallest first). @return whether it flipped; false also when a-b is not an interior edge.
+  bool try_flip(int a, int b);
+  /// Like try_flip(), but the angles are compared after smoothing the quadrilateral's four
+  /// vertices in the flipped mesh, over all triangles around them (both meshes); otherwise the
+  /// flip and the moves are undone. Finds flips that pay off only once the vertices adapt.
+  bool try_flip_and_smooth(int a, int b);
+  /// try_flip() on every interior edge until none flips (edges re-checked around each flip).
+  /// @return the number of flips.
+  int flip_all();
+  /// Inserts the midpoint of edge a-b in both meshes (a boundary edge too: the new vertex joins
+  /// `boundary` between a and b). @return the new vertex, or -1 (mesh unchanged) when rounding
+  /// would give a half of a sliver a non-positive area. @throws InvalidInput if a-b is no edge.
+  int split_edge(int a, int b);
+  /// Inserts a vertex inside triangle t at the same barycentric coordinates (all > 0, sum 1) in
+  /// both meshes: a point's mean value coordinates with respect to the triangle around it are its
+  /// barycentric coordinates (thesis 3.3.2), and they keep it inside the corresponding triangle.
+  /// @return the new vertex, or -1 (mesh unchanged) when rounding would put it on an edge.
+  int insert_in_triangle(int t, const std::array<double, 3>& barycentric);
+  /// Moves vertex v, in each mesh separately, to the best of an angle-based (Zhou-Shimada), an
+  /// area-weighted and a Laplacian position (or part of the way), then up the numerical gradient
+  /// of its smallest incident angle, keeping a move only when every incident triangle stays
+  /// positive and the sorted incident angles improve (the smallest never drops). A boundary
+  /// Steiner point (index >= num_input_vertices) slides along the straight boundary between its
+  /// two boundary neighbours; input boundary vertices never move. @return whether it moved.
+  bool smooth_vertex(int v);
+  /// Vertices whose incident angles in mesh `side` are all at least `degrees` skip the
+  /// (costly) gradient step of smooth_vertex() there. Default 180: every vertex takes it.
+  void set_smoothing_goal(int side, double degrees) { goal_[side] = degrees; }
+  /// smooth_vertex() over all vertices, up to `sweeps` times (fewer once nothing moves). @return the number of moves.
+  int smooth_all(int sweeps = 3);
+
+  /// Re-places every interior vertex of mesh 1 - from_side by the mean value coordinates it has
+  /// in mesh from_side (thesis 3.3.2, eqs. 3.3-3.6; boundary vertices fixed), so that the second
+  /// mesh copies the first's local shapes, and keeps it only if every triangle stays positive and
+  /// that mesh's smallest angle rises. @return whether it was kept.
+  bool remap_interior(int from_side);
+  /// Flips around and smooths the vertices within two rings of `v` (after an insertion).
+  void improve_around(int v, int* flips, int* moves);
+  /// Neighbours of v (each once, ascending).
+  std::vector<int> neighbours(int v) const;
+  /// Triangles with directed edge a->b and b->a (-1 where there is none).
+  std::array<int, 2> edge_triangles(int a, int b) const;
+
+private:
+  void replace_triangle(int t, const std::array<int, 3>& tri);
+  int add_triangle(const std::array<int, 3>& tri);
+  int add_vertex(const Vec2& s, const Vec2& t);
+  bool smooth_side(int side, int v);
+  int flip_from(std::vector<std::array<int, 2>> stack);
+
+  std::vector<Vec2> pos_[2];
+  std::vector<std::array<int, 3>> tris_;
+  std::vector<std::vector<int>> vertex_tris_;  // triangles around each vertex
+  std::vector<char> on_boundary_;
+  std::vector<int> boundary_;
+  int num_input_ = 0;
+  double goal_[2] = {180.0, 180.0};
+};
+
+}  // namespace morphkit

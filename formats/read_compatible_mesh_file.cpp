@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/read_compatible_mesh_file.h"
+
+#include <sstream>
+
+#include "core/triangulation/check_compatible_mesh.h"
+#include "formats/format_error.h"
+#include "formats/output_file.h"
+
+namespace morphkit {
+
+CompatibleMesh read_compatible_mesh_file(const std::string& path, MeshProvenance* provenance) {
+  const std::string name = path == "-" ? "<stdin>" : path;
+  std::istringstream in(read_text_file(path));
+  CompatibleMesh mesh = read_compatible_mesh_json(in, name, provenance);
+  const MeshValidity validity = check_compatible_mesh(mesh);
+  if (!validity.ok) throw FormatError(name, "not a valid compatible mesh: " + validity.problem);
+  return mesh;
+}
+
+}  // namespace morphkit

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/utkinect_skeletons.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "formats/format_error.h"
+#include "formats/output_file.h"
+
+namespace morphkit {
+
+SkeletonSequence read_utkinect_skeletons(const std::string& path) {
+  std::istringstream in(read_text_file(path));
+  in.imbue(std::locale::classic());
+  SkeletonSequence seq;
+  std::string line;
+  for (int l = 1; std::getline(in, line); ++l) {
+    std::istringstream fields(line);
+    fields.imbue(std::locale::classic());
+    std::vector<double> v;
+    std::string word;
+    while (fields >> word) {
+      std::size_t used = 0;
+      double x = 0;
+      try {
+        x = std::stod(word, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != word.size() || !std::isfinite(x)) {
+        throw FormatError(path, "line " + std::to_string(l) + ": not a number: '" + word + "'");
+      }
+      v.push_back(x);
+    }
+    if (v.empty()) continue;
+    if (v.size() != 1 + 3 * kJointCount) {
+      throw FormatError(path, "line " + std::to_string(l) + ": expected 61 fields, got " +
+                                  std::to_string(v.size()));
+    }
+    Skeleton s;
+    for (int j = 0; j < kJointCount; ++j)
+      for (int c = 0; c < 3; ++c) s(j, c) = v[1 + 3 * j + c];
+    seq.frames.push_back(std::llround(v[0]));
+    seq.times.push_back(v[0] / 30.0);
+    seq.skeletons.push_back(s);
+  }
+  if (seq.skeletons.empty()) throw FormatError(path, "no skeleton lines");
+  return seq;
+}
+
+}  // namespace morphkit

@@ -1,0 +1,162 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Evaluates ct-refine: triangulates (ct-triangulate) and refines (ct-refine) the polygon pairs of
+# testdata/polygons/corpus.txt and the Kimia-99 silhouette pairs of scripts/eval-triangulate.sh.
+# Usage: scripts/eval-refine.sh [-n VERTICES] [-a DEG] [-e EVERY] [-k] [-S] [DIR]
+#   DIR  folder with trainimageC_K.png (default ../shared/data/shapes/kimia99 from the repo root);
+#        when it is absent only the corpus is evaluated
+#   -n   silhouettes are resampled to this many boundary vertices (default 64)
+#   -a   ct-refine --min-angle (default 20)
+#   -e   evaluate only every EVERY-th Kimia-99 pair (default 1: all 352)
+#   -k   keep the meshes and reports (printed at the end) instead of deleting them
+#   -S   skip scripts/setup.sh and use the tools already built
+# Prints one row per pair and the totals; exits 1 if any pair fails or a refined mesh is invalid.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+vertices=64
+angle=20
+every=1
+keep=0
+setup=1
+while getopts "n:a:e:kSh" opt; do
+  case "$opt" in
+    n) vertices="$OPTARG" ;;
+    a) angle="$OPTARG" ;;
+    e) every="$OPTARG" ;;
+    k) keep=1 ;;
+    S) setup=0 ;;
+    *) sed -n '3,13p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  esac
+done
+shift $((OPTIND - 1))
+dir="${1:-$root/../shared/data/shapes/kimia99}"
+
+if ((setup == 1)); then "$root/scripts/setup.sh"; fi
+build="${MORPHKIT_BUILD_DIR:-build}"
+[[ "$build" = /* ]] || build="$root/$build"
+triangulate="$build/bin/ct-triangulate"
+refine="$build/bin/ct-refine"
+check="$build/tests/cli/cli-check"
+
+work="$(mktemp -d "${TMPDIR:-/tmp}/eval-refine.XXXXXX")"
+if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
+
+# Corpus pairs become polygon JSON files (identity correspondence, as in the corpus tests).
+python3 - "$root/testdata/polygons/corpus.txt" "$work" <<'PY'
+import json, sys
+name = None
+for line in open(sys.argv[1]):
+    f = line.split()
+    if not f or f[0].startswith("#"):
+        continue
+    if f[0] == "name":
+        name = f[1]
+    elif f[0] in ("source", "target"):
+        xy = [float(v) for v in f[1:]]
+        poly = [[xy[i], xy[i + 1]] for i in range(0, len(xy), 2)]
+        json.dump({"version": 1, "polygon": poly}, open(f"{sys.argv[2]}/corpus-{name}.{f[0]}.json", "w"))
+PY
+
+inputs=()
+for src in "$work"/corpus-*.source.json; do
+  name="$(basename "$src" .source.json)"
+  inputs+=("$name $src ${src%.source.json}.target.json")
+done
+if [[ -d "$dir" ]]; then
+  i=0
+  for group in "4 5 all" "4 4 <" "1 8 all" "3 3 <"; do
+    read -r c d rule <<<"$group"
+    for x in $(seq 1 11); do
+      for y in $(seq 1 11); do
+        if [[ "$rule" == "all" ]] || ((x < y)); then
+          if ((i % every == 0)) && [[ -f "$dir/trainimage${c}_$x.png" && -f "$dir/trainimage${d}_$y.png" ]]; then
+            inputs+=("${c}_$x-${d}_$y $dir/trainimage${c}_$x.png $dir/trainimage${d}_$y.png")
+          fi
+          i=$((i + 1))
+        fi
+      done
+    done
+  done
+else
+  echo "eval-refine: $dir not found; only the corpus is evaluated (the Kimia-99 data is not shipped)"
+fi
+
+: >"$work/results.tsv"
+for entry in "${inputs[@]}"; do
+  read -r name src tgt <<<"$entry"
+  resample=()
+  [[ "$name" == corpus-* ]] || resample=(--vertices "$vertices")
+  set +e
+  "$triangulate" "$src" "$tgt" "${resample[@]}" -o "$work/$name.mesh.json" \
+    --report "$work/$name.tri.json" 2>"$work/$name.err"
+  rc=$?
+  if ((rc == 0)); then
+    "$refine" "$work/$name.mesh.json" --min-angle "$angle" -o "$work/$name.refined.json" \
+      --report "$work/$name.ref.json" 2>"$work/$name.err"
+    rc=$?
+  fi
+  valid=no
+  if ((rc == 0)) && "$check" mesh "$work/$name.refined.json" >>"$work/$name.err" 2>&1; then valid=yes; fi
+  set -e
+  printf '%s\t%s\t%s\t%s\n' "$name" "$rc" "$valid" "$work/$name" >>"$work/results.tsv"
+done
+
+status=0
+python3 - "$work/results.tsv" "$angle" "$vertices" <<'PY' || status=$?
+import json, sys
+
+target = float(sys.argv[2])
+rows, failures = [], []
+for line in open(sys.argv[1]):
+    name, rc, valid, base = line.rstrip("\n").split("\t")
+    if rc == "0" and valid == "yes":
+        rows.append((name, json.load(open(base + ".tri.json")), json.load(open(base + ".ref.json"))))
+    else:
+        err = open(base + ".err").read().strip().splitlines()
+        failures.append((name, rc, err[-1] if err else "invalid refined mesh"))
+
+print(f"ct-triangulate | ct-refine --min-angle {target:g}: corpus and Kimia-99 pairs "
+      f"(silhouettes resampled to {sys.argv[3]} vertices)")
+print("(min before/after: smallest angle of the source/target mesh in degrees; limit: corner limit "
+      "of each mesh; reached: both meshes at min(target, corner limit))")
+print(f"{'pair':<26} {'valid':<5} {'steiner':>11} {'min src':>13} {'min tgt':>13} "
+      f"{'limit src/tgt':>13} {'reached':<7} {'seconds':>7}")
+reached = below10 = 0
+for name, tri, ref in rows:
+    lim = (ref["source"]["corner_limit"], ref["target"]["corner_limit"])
+    got = (ref["source"]["min_angle"], ref["target"]["min_angle"])
+    ok = ref["target_met"]
+    low = any(g < min(10.0, l) - 1e-9 for g, l in zip(got, lim))
+    reached += ok
+    below10 += low
+    print(f"{name:<26} {'yes':<5} {tri['steiner_points']:>4} -> {ref['steiner_points']:>4} "
+          f"{tri['source']['min_angle']:>5.1f} -> {got[0]:>4.1f} {tri['target']['min_angle']:>5.1f} -> "
+          f"{got[1]:>4.1f} {lim[0]:>6.1f}/{lim[1]:<6.1f} {'yes' if ok else 'no':<7} "
+          f"{ref['seconds']:>7.3f}")
+for name, rc, message in failures:
+    print(f"{name:<26} {'NO':<5} (exit {rc}) {message}")
+
+n = len(rows) + len(failures)
+print()
+if rows:
+    def mean(xs):
+        return sum(xs) / len(xs)
+    for label, key in (("before", 1), ("after", 2)):
+        mins = [r[key][m]["min_angle"] for r in rows for m in ("source", "target")]
+        le20 = [r[key][m]["pct_le_20"] for r in rows for m in ("source", "target")]
+        steiner = [r[key]["steiner_points"] for r in rows]
+        print(f"{label:<7} min angle mean {mean(mins):6.2f}  lowest {min(mins):6.2f}  "
+              f"% angles <= 20: {mean(le20):5.1f}  Steiner points mean {mean(steiner):6.1f}")
+print(f"pairs: {n}  valid after refinement: {len(rows)} ({100.0 * len(rows) / max(n, 1):.1f}%)")
+print(f"reached min({target:g}, corner limit) in both meshes: {reached} "
+      f"({100.0 * reached / max(n, 1):.1f}%)")
+print(f"below min(10, corner limit) in a mesh: {below10}")
+if rows:
+    secs = [r[2]["seconds"] for r in rows]
+    print(f"refinement seconds: total {sum(secs):.2f}  mean per pair {sum(secs) / len(secs):.3f}  "
+          f"max {max(secs):.3f}")
+sys.exit(1 if failures or n == 0 else 0)
+PY
+if ((keep == 1)); then echo "eval-refine: meshes and reports kept in $work"; fi
+exit "$status"

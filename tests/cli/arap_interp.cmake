@@ -1,0 +1,120 @@
+# CLI tests of arap-interp (docs/man/arap-interp.md), included by tests/cli/CMakeLists.txt.
+if(NOT TARGET arap-interp)
+  return()
+endif()
+set(A @DATA@/arap-interp)
+set(ai arap-interp)
+
+# --- help and version
+cli_test(${ai} "help prints usage on stdout" ARGS --help
+  STDOUT_REGEX "MESH.*--frames.*--rotation.*--turn.*--gltf")
+cli_test(${ai} "version" ARGS --version STDOUT_REGEX "^arap-interp \\(morphkit\\) 0\\.1\\.0\n$")
+
+# --- valid inputs
+cli_test(${ai} "frames to stdout by default, exact end frames"
+  ARGS ${A}/square_fan.json STDOUT nonempty
+  CHECK1 frames @STDOUT@ --mesh ${A}/square_fan.json --count 11 --max-inverted 0 --rotations)
+cli_test(${ai} "mesh from stdin, --times"
+  STDIN ${A}/square_fan.json ARGS - --times 0,0.25,0.5,1 -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/square_fan.json --count 4)
+foreach(rotation bfs propagate)
+  cli_test(${ai} "bar bent through 270 degrees: no inverted triangle with ${rotation}"
+    ARGS ${A}/bar_270.json --frames 101 --rotation ${rotation} -o @OUT@/frames.json
+         --report @OUT@/report.json
+    CHECK1 frames @OUT@/frames.json --mesh ${A}/bar_270.json --count 101 --max-inverted 0
+    CHECK2 report @OUT@/report.json summary.max_inverted=0 "rotation.method=\"${rotation}\"")
+endforeach()
+cli_test(${ai} "bar bent through 270 degrees: naive inverts triangles"
+  ARGS ${A}/bar_270.json --frames 101 --rotation naive --report @OUT@/report.json -o @OUT@/f.json
+  CHECK1 report @OUT@/report.json rotation.changed=0
+  CHECK2 frames @OUT@/f.json --mesh ${A}/bar_270.json)
+foreach(mesh spiral_stick human_airplane)
+  cli_test(${ai} "${mesh}: no inverted triangle with bfs"
+    ARGS ${A}/${mesh}.json --frames 101 --ease smoothstep -o @OUT@/frames.json
+    CHECK1 frames @OUT@/frames.json --mesh ${A}/${mesh}.json --count 101 --max-inverted 0)
+endforeach()
+cli_test(${ai} "report keys"
+  ARGS ${A}/bar_270.json --frames 3 --report @OUT@/report.json -o @OUT@/frames.json
+  CHECK1 report @OUT@/report.json tool=\"arap-interp\" "method=\"arap\"" rotation.start_triangle
+         rotation.total rotation.largest_jump rotation.changed triangles vertices
+         frames.0000.t=0 frames.0001.t=0.5 frames.0002.inverted=0 frames.0001.min_angle
+         frames.0001.max_distortion frames.0001.mean_distortion frames.0001.area_change
+         summary.max_inverted=0 summary.min_angle summary.max_distortion seconds.factorisation
+         seconds.per_frame)
+# rect_200.json: a rectangle turned by 200 degrees; atan2 sees -160.
+cli_test(${ai} "--turn 200 turns counter-clockwise beyond pi"
+  ARGS ${A}/rect_200.json --turn 200 --frames 5 --report @OUT@/report.json -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/rect_200.json --max-inverted 0
+  CHECK2 report @OUT@/report.json rotation.changed=2)
+cli_test(${ai} "--turn -160 turns clockwise"
+  ARGS ${A}/rect_200.json --turn -160 --frames 5 --report @OUT@/report.json -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/rect_200.json --max-inverted 0
+  CHECK2 report @OUT@/report.json rotation.changed=0)
+cli_test(${ai} "default turn is the shorter way"
+  ARGS ${A}/rect_200.json --frames 5 --report @OUT@/report.json -o @OUT@/frames.json
+  CHECK1 report @OUT@/report.json rotation.changed=0)
+cli_test(${ai} "linear method, anchor vertex and no rotations"
+  ARGS ${A}/bar_270.json --method linear --anchor 3 --no-rotations -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/bar_270.json --count 11)
+cli_test(${ai} "OBJ sequence"
+  ARGS ${A}/square_fan.json --frames 3 --obj-sequence @OUT@/seq -o @OUT@/frames.json
+  FILES @OUT@/seq/frame_0000.obj @OUT@/seq/frame_0001.obj @OUT@/seq/frame_0002.obj
+  CHECK1 obj @OUT@/seq/frame_0000.obj --mesh ${A}/square_fan.json --side source
+  CHECK2 obj @OUT@/seq/frame_0002.obj --mesh ${A}/square_fan.json --side target)
+cli_test(${ai} "--picture: frames coloured by rotation"
+  ARGS ${A}/human_airplane_png.json --frames 9 --picture @OUT@/rotations.png -o @OUT@/frames.json
+  FILES @OUT@/rotations.png)
+cli_test(${ai} "deterministic: identical bytes on a second run"
+  ARGS ${A}/human_airplane.json --frames 7 --gltf @OUT@/m.glb --obj-sequence @OUT@/seq
+  REPEAT @STDOUT@ @OUT@/m.glb @OUT@/seq/frame_0003.obj)
+cli_test(${ai} "-v explains on stderr, not stdout"
+  ARGS ${A}/bar_270.json -v -o @OUT@/frames.json STDERR any
+  STDERR_REGEX "arap-interp: rotations: total" STDOUT empty)
+
+# --- glTF: valid by the Khronos glTF-Validator (skipped when node or gltf-validator is missing:
+#     npm install --prefix <build>/npm gltf-validator)
+foreach(case "bar_270.json;m.gltf" "bar_270.json;m.glb" "human_airplane_png.json;h.gltf")
+  list(GET case 0 mesh)
+  list(GET case 1 out)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${ai}/gltf-${out})
+  add_test(NAME "cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator"
+    COMMAND sh -c "command -v node >/dev/null || { echo 'node not found: skipped'; exit 77; }; \
+mkdir -p '${work}' && '$<TARGET_FILE:arap-interp>' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
+--frames 24 --gltf '${work}/${out}' -o /dev/null && \
+node '${PROJECT_SOURCE_DIR}/scripts/validate-gltf.mjs' '${work}/${out}'")
+  set_tests_properties("cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator" PROPERTIES
+    LABELS "cli;${ai}" SKIP_RETURN_CODE 77 ENVIRONMENT "MORPHKIT_NPM_DIR=${PROJECT_BINARY_DIR}/npm")
+endforeach()
+
+# --- bad input: exit 3, one line naming the file, no output file
+foreach(bad flipped degenerate mismatched malformed)
+  cli_test(${ai} "bad mesh: ${bad}" RC 3 OUT_EMPTY
+    ARGS ${A}/bad_${bad}.json -o @OUT@/frames.json --report @OUT@/report.json --gltf @OUT@/m.glb
+    STDERR_REGEX "bad_${bad}\\.json")
+endforeach()
+cli_test(${ai} "missing mesh file" RC 3 OUT_EMPTY
+  ARGS ${A}/no_such_mesh.json -o @OUT@/frames.json STDERR_REGEX "no_such_mesh\\.json")
+cli_test(${ai} "t outside [0, 1]" RC 3 OUT_EMPTY
+  ARGS ${A}/square_fan.json --times 0,1.5 -o @OUT@/frames.json STDERR_REGEX "outside \\[0, 1\\]")
+cli_test(${ai} "--start-triangle out of range" RC 3 OUT_EMPTY
+  ARGS ${A}/square_fan.json --start-triangle 99 -o @OUT@/frames.json STDERR_REGEX "start triangle")
+cli_test(${ai} "--anchor out of range" RC 3 OUT_EMPTY
+  ARGS ${A}/square_fan.json --anchor 99 -o @OUT@/frames.json STDERR_REGEX "anchor")
+
+# --- usage errors: exit 2
+cli_test(${ai} "usage: unknown --rotation" RC 2 ARGS ${A}/square_fan.json --rotation spin)
+cli_test(${ai} "usage: --frames and --times together" RC 2
+  ARGS ${A}/square_fan.json --frames 3 --times 0,1)
+cli_test(${ai} "usage: --frames below 2" RC 2 ARGS ${A}/square_fan.json --frames 1)
+cli_test(${ai} "usage: --anchor neither centroid nor an index" RC 2
+  ARGS ${A}/square_fan.json --anchor middle)
+
+# --- outputs that cannot be written: exit 4, and no frames written
+cli_test(${ai} "unwritable --gltf leaves no frames" RC 4 OUT_EMPTY
+  ARGS ${A}/square_fan.json -o @OUT@/frames.json --gltf /nonexistent-dir/m.glb
+  STDERR_REGEX "/nonexistent-dir/m\\.glb")
+cli_test(${ai} "unwritable --picture leaves no frames" RC 4 OUT_EMPTY
+  ARGS ${A}/square_fan.json -o @OUT@/frames.json --picture /nonexistent-dir/p.png
+  STDERR_REGEX "/nonexistent-dir/p\\.png")
+cli_test(${ai} "unwritable -o" RC 4
+  ARGS ${A}/square_fan.json -o /nonexistent-dir/f.json STDERR_REGEX "/nonexistent-dir/f\\.json")

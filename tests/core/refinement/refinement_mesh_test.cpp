@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Property tests of RefinementMesh: each local operation alone (flip, split, insertion, smoothing)
+// keeps random valid compatible meshes valid after every single application, and flips and
+// smoothing never lower the smallest angle.
+#include "core/refinement/refinement_mesh.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/triangulation/check_compatible_mesh.h"
+#include "refinement_cases.h"
+
+namespace {
+
+using morphkit::check_compatible_mesh;
+using morphkit::CompatibleMesh;
+using morphkit::RefinementMesh;
+using morphkit::test::MeshCase;
+
+double both_min(const RefinementMesh& m) { return std::min(m.min_angle(0), m.min_angle(1)); }
+
+void require_valid(const RefinementMesh& m, const std::string& name) {
+  const auto validity = check_compatible_mesh(m.mesh());
+  INFO(name << ": " << validity.problem);
+  REQUIRE(validity.ok);
+}
+
+std::vector<MeshCase> cases() {
+  std::vector<MeshCase> all = morphkit::test::random_meshes(40);
+  for (MeshCase& c : morphkit::test::corpus_meshes()) all.push_back(std::move(c));
+  return all;
+}
+
+TEST_CASE("refinement_mesh: flips alone stay valid and never lower the minimum angle") {
+  int total = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int t = 0; t < m.num_triangles(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const double before = both_min(m);
+        const auto tri = m.triangle(t);
+        if (!m.try_flip(tri[k], tri[(k + 1) % 3])) continue;
+        ++total;
+        require_valid(m, c.name);
+        REQUIRE(both_min(m) >= before);
+      }
+    }
+    const double before = both_min(m);
+    m.flip_all();
+    require_valid(m, c.name);
+    REQUIRE(both_min(m) >= before);
+  }
+  CHECK(total > 0);
+}
+
+TEST_CASE("refinement_mesh: a flip needs a strictly convex quadrilateral in both meshes") {
+  // Square 0..3 with diagonal 0-2; in the target vertex 2 is pushed in, so the quadrilateral is
+  // reflex at 2 there and the other diagonal 1-3 would fold a triangle.
+  morphkit::CompatibleMesh mesh;
+  mesh.source.resize(4, 2);
+  mesh.source << 0, 0, 1, 0, 1, 1, 0, 1;
+  mesh.target.resize(4, 2);
+  mesh.target << 0, 0, 1, 0, 0.3, 0.3, 0, 1;
+  mesh.triangles.resize(2, 3);
+  mesh.triangles << 0, 1, 2, 0, 2, 3;
+  mesh.boundary = {0, 1, 2, 3};
+  mesh.num_input_vertices = 4;
+  RefinementMesh m(mesh);
+  CHECK_FALSE(m.try_flip(0, 2));
+  CHECK_FALSE(m.try_flip(0, 1));  // a boundary edge never flips
+  require_valid(m, "square");
+}
+
+TEST_CASE("refinement_mesh: edge splits alone stay valid and keep the boundary in order") {
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int step = 0; step < 12; ++step) {
+      const auto tri = m.triangle((7 * step) % m.num_triangles());
+      const int a = tri[step % 3], b = tri[(step + 1) % 3];
+      const bool boundary = m.edge_triangles(a, b)[1] < 0 || m.edge_triangles(a, b)[0] < 0;
+      const int before = static_cast<int>(m.mesh().boundary.size());
+      const int count = m.num_vertices();
+      const int v = m.split_edge(a, b);
+      if (v < 0) {  // refused: a half of a sliver would round to a non-positive area
+        REQUIRE(m.num_vertices() == count);
+        continue;
+      }
+      REQUIRE(v == m.num_vertices() - 1);
+      REQUIRE(m.is_boundary_vertex(v) == boundary);
+      REQUIRE(static_cast<int>(m.mesh().boundary.size()) == before + (boundary ? 1 : 0));
+      REQUIRE(m.position(0, v).isApprox(0.5 * (m.position(0, a) + m.position(0, b))));
+      REQUIRE(m.position(1, v).isApprox(0.5 * (m.position(1, a) + m.position(1, b))));
+      require_valid(m, c.name);
+    }
+  }
+}
+
+TEST_CASE("refinement_mesh: splitting a non-edge throws InvalidInput") {
+  RefinementMesh m(morphkit::test::random_meshes(1).front().mesh);
+  const auto tri = m.triangle(0);
+  const std::vector<int> around = m.neighbours(tri[0]);
+  int far = -1;
+  for (int v = 0; v < m.num_vertices() && far < 0; ++v)
+    if (v != tri[0] && !std::binary_search(around.begin(), around.end(), v)) far = v;
+  if (far >= 0) CHECK_THROWS_AS(m.split_edge(tri[0], far), morphkit::InvalidInput);
+}
+
+TEST_CASE("refinement_mesh: insertions in triangles stay valid in both meshes") {
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int step = 0; step < 10; ++step) {
+      m.insert_in_triangle((5 * step) % m.num_triangles(), {0.2, 0.3, 0.5});
+      require_valid(m, c.name);
+    }
+  }
+}
+
+TEST_CASE("refinement_mesh: smoothing alone stays valid, moves no boundary vertex and never "
+          "lowers either mesh's minimum angle") {
+  int moves = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    // Interior vertices to smooth: insert a few (the corpus meshes have almost none).
+    for (int step = 0; step < 6; ++step) m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
+    const CompatibleMesh start = m.mesh();
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      const double s = m.min_angle(0), t = m.min_angle(1);
+      moves += m.smooth_vertex(v);
+      require_valid(m, c.name);
+      REQUIRE(m.min_angle(0) >= s);
+      REQUIRE(m.min_angle(1) >= t);
+    }
+    const CompatibleMesh end = m.mesh();
+    for (int v = 0; v < end.num_input_vertices; ++v) {
+      REQUIRE(end.source.row(v) == start.source.row(v));
+      REQUIRE(end.target.row(v) == start.target.row(v));
+    }
+  }
+  CHECK(moves > 0);
+}
+
+TEST_CASE("refinement_mesh: flips with smoothing stay valid and never lower the minimum angle") {
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int step = 0; step < 6; ++step) m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
+    for (int t = 0; t < m.num_triangles(); ++t) {
+      const double before = both_min(m);
+      const auto tri = m.triangle(t);
+      if (!m.try_flip_and_smooth(tri[0], tri[1])) continue;
+      require_valid(m, c.name);
+      REQUIRE(both_min(m) >= before);
+    }
+  }
+}
+
+TEST_CASE("refinement_mesh: an invalid mesh is refused with InvalidInput") {
+  morphkit::CompatibleMesh mesh = morphkit::test::random_meshes(1).front().mesh;
+  std::swap(mesh.triangles(0, 0), mesh.triangles(0, 1));  // flipped triangle
+  CHECK_THROWS_AS(RefinementMesh(mesh), morphkit::InvalidInput);
+}
+
+TEST_CASE("refinement_mesh: the corner limit is the smallest boundary corner angle") {
+  morphkit::CompatibleMesh mesh;
+  mesh.source.resize(3, 2);
+  mesh.source << 0, 0, 1, 0, 0, 1;
+  mesh.target.resize(3, 2);
+  mesh.target << 0, 0, 2, 0, 0, 1;
+  mesh.triangles.resize(1, 3);
+  mesh.triangles << 0, 1, 2;
+  mesh.boundary = {0, 1, 2};
+  mesh.num_input_vertices = 3;
+  RefinementMesh m(mesh);
+  CHECK(m.corner_limit(0) == Approx(45.0));
+  CHECK(m.corner_limit(1) == Approx(std::atan2(1.0, 2.0) * 180.0 / 3.14159265358979323846));
+  CHECK(m.corner_limit(0) == m.min_angle(0));
+}
+
+}  // namespace

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// posture-sim's command line (docs/man/posture-sim.md).
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/posture/kinect_simulator.h"
+#include "core/posture/procedural_motion.h"
+#include "tools/common/input_file.h"
+#include "tools/common/output_file.h"
+#include "tools/common/verbosity_flag.h"
+
+namespace morphkit::tools::posture_sim {
+
+struct Args {
+  ProceduralMotionOptions motion;  ///< --motion, --seconds, --height (defaults there)
+  KinectSimulatorOptions kinect;   ///< --jitter, --bone-drift, --surface-bias, --no-confusion
+  int seed = 1;                    ///< --seed, for the motion and the simulated noise
+  std::string kinect_out;          ///< -k: simulated Kinect CSV
+  std::string mocap_out;           ///< -m: ground-truth mocap CSV
+  std::string calibrate;           ///< --calibrate DIR: print noise figures of joints_*.txt
+  std::string bvh;                 ///< --bvh FILE: mocap from BVH instead of --motion
+  std::string joint_map;           ///< --joint-map FILE: BVH joint map JSON; "" uses the built-in
+  int verbosity = 0;
+};
+
+inline void add_args(CLI::App& app, Args& a) {
+  app.add_option("--motion", a.motion.kind, "Procedural motion")
+      ->check(CLI::IsMember({"walk", "wave", "turn"}))
+      ->capture_default_str();
+  app.add_option("--seconds", a.motion.seconds, "Duration")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  app.add_option("--height", a.motion.height, "Subject height, metres")
+      ->check(CLI::Range(0.5, 2.5))
+      ->capture_default_str();
+  app.add_option("--seed", a.seed, "Seed of the motion variation and the noise")
+      ->check(CLI::Range(0, 2147483647))
+      ->capture_default_str();
+  app.add_option("--jitter", a.kinect.jitter, "Per-coordinate noise std, metres")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--bone-drift", a.kinect.bone_drift, "Relative bone-length variation")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  app.add_option("--surface-bias", a.kinect.surface_bias, "Bias toward the camera, metres")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_flag("--no-confusion{false}", a.kinect.left_right_confusion,
+               "No left/right swap when facing away");
+  app.add_option("-k,--kinect", a.kinect_out, "Simulated Kinect skeleton CSV to write")
+      ->type_name("FILE")
+      ->check(output_file());
+  app.add_option("-m,--mocap", a.mocap_out, "Ground-truth mocap skeleton CSV to write")
+      ->type_name("FILE")
+      ->check(output_file());
+  app.add_option("--bvh", a.bvh,
+                 "Mocap from a BVH file (Bandai-Namco or CMU skeleton) instead of --motion")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--joint-map", a.joint_map, "BVH joint map JSON for other skeletons")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--calibrate", a.calibrate,
+                 "Print jitter and bone-length variation of the UTKinect files joints_*.txt in DIR")
+      ->type_name("DIR");
+  add_verbosity_flag(app, a.verbosity);
+  app.callback([&a] {
+    if (a.calibrate.empty() && (a.kinect_out.empty() || a.mocap_out.empty())) {
+      throw CLI::ValidationError("-k, -m", "both are required unless --calibrate is given");
+    }
+    a.motion.seed = a.kinect.seed = static_cast<std::uint64_t>(a.seed);
+    a.kinect.seed += 1000003;  // independent of the motion's draws
+  });
+}
+
+}  // namespace morphkit::tools::posture_sim

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// posture-sim: paired Kinect/mocap skeleton CSVs from procedural motions, and noise figures of
+// real Kinect recordings (docs/man/posture-sim.md).
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/posture/kinect_noise_figures.h"
+#include "core/posture/kinect_simulator.h"
+#include "core/posture/procedural_motion.h"
+#include "formats/bvh.h"
+#include "formats/format_error.h"
+#include "formats/format_number.h"
+#include "formats/json_joint_map.h"
+#include "formats/output_file.h"
+#include "formats/skeleton_csv.h"
+#include "formats/utkinect_skeletons.h"
+#include "tools/common/log.h"
+#include "tools/common/run_tool.h"
+#include "tools/posture-sim/args.h"
+
+namespace morphkit::tools::posture_sim {
+namespace {
+
+constexpr const char* kTool = "posture-sim";
+
+int calibrate(const Args& a, const Log& log) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(a.calibrate, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("joints_", 0) == 0 && e.path().extension() == ".txt")
+      files.push_back(e.path().string());
+  }
+  if (ec || files.empty()) throw FormatError(a.calibrate, "no UTKinect joints_*.txt files found");
+  std::sort(files.begin(), files.end());
+  std::vector<std::vector<Skeleton>> sequences;
+  for (const std::string& f : files) {
+    sequences.push_back(read_utkinect_skeletons(f).skeletons);
+    log.info("read " + std::to_string(sequences.back().size()) + " frames from " + f);
+  }
+  const KinectNoiseFigures n = kinect_noise_figures(sequences);
+  std::cout << "sequences " << n.sequences << "\nframes " << n.frames << "\njitter_m "
+            << format_number(n.jitter) << "\nbone_drift " << format_number(n.bone_drift) << "\n";
+  return 0;
+}
+
+SkeletonSequence sequence(std::vector<Skeleton> skeletons, double rate) {
+  SkeletonSequence s;
+  for (std::size_t i = 0; i < skeletons.size(); ++i) {
+    s.frames.push_back(static_cast<long long>(i));
+    s.times.push_back(i / rate);
+  }
+  s.skeletons = std::move(skeletons);
+  return s;
+}
+
+int run(const Args& a) {
+  const Log log(kTool, a.verbosity);
+  if (!a.calibrate.empty()) return calibrate(a, log);
+  BvhOptions bvh;
+  if (!a.joint_map.empty()) read_joint_map_json(a.joint_map, bvh);
+  std::vector<Skeleton> mocap =
+      a.bvh.empty() ? procedural_motion(a.motion) : read_bvh_skeletons(a.bvh, bvh).skeletons;
+  KinectSimulatorOptions options = a.kinect;
+  options.rate = a.motion.rate;
+  const KinectSimulation sim = simulate_kinect(mocap, options);
+  log.info(std::to_string(mocap.size()) + " frames of '" + (a.bvh.empty() ? a.motion.kind : a.bvh) +
+           "'; " + std::to_string(sim.occluded) + " joint-frames inferred, " +
+           std::to_string(sim.confused) + " frames with left and right swapped");
+  SkeletonSequence k = sequence(sim.skeletons, a.motion.rate);
+  k.states = sim.states;
+  const SkeletonSequence m = sequence(std::move(mocap), a.motion.rate);
+  write_file_atomically(a.mocap_out, [&](std::ostream& o) { write_skeleton_csv(o, m); });
+  write_file_atomically(a.kinect_out, [&](std::ostream& o) { write_skeleton_csv(o, k); });
+  return 0;
+}
+
+}  // namespace
+}  // namespace morphkit::tools::posture_sim
+
+int main(int argc, char** argv) {
+  using namespace morphkit::tools::posture_sim;
+  Args args;
+  return morphkit::tools::run_tool(
+      kTool, "Simulate paired Kinect/mocap skeleton CSVs, or measure real Kinect noise", argc, argv,
+      [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+}
