@@ -5,14 +5,10 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 
-add_executable(bench_triangulation bench_triangulation.cpp)
-target_link_libraries(bench_triangulation PRIVATE morphkit::core benchmark::benchmark)
-
-add_executable(bench_arap bench_arap.cpp)
-target_link_libraries(bench_arap PRIVATE morphkit::core benchmark::benchmark)
-
-add_executable(bench_refinement bench_refinement.cpp)
-target_link_libraries(bench_refinement PRIVATE morphkit::core benchmark::benchmark)
-
-add_executable(bench_posture bench_posture.cpp)
-target_link_libraries(bench_posture PRIVATE morphkit::core benchmark::benchmark)
+# One executable per bench_<name>.cpp.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE morphkit::core benchmark::benchmark)
+endforeach()

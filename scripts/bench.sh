@@ -1,14 +1,22 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Builds and runs the benchmarks in bench/ and prints their table (time per compatible
-# triangulation, Steiner points, smallest angle). Extra arguments go to Google Benchmark,
-# e.g. scripts/bench.sh --benchmark_filter=star.
+# Builds and runs every benchmark in bench/ (compatible triangulation, refinement, ARAP frames,
+# posture training) and prints their tables. BENCH=triangulation runs one; extra arguments go to
+# Google Benchmark, e.g. BENCH=triangulation scripts/bench.sh --benchmark_filter=star.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 scripts/setup.sh
 build="${MORPHKIT_BUILD_DIR:-build}"
-if [[ ! -x "$build/bench/bench_triangulation" ]]; then
-  echo "bench: $build/bench/bench_triangulation was not built (is libbenchmark-dev installed?)" >&2
+shopt -s nullglob
+benches=("$build"/bench/bench_*)
+if ((${#benches[@]} == 0)); then
+  echo "bench: no benchmark in $build/bench/ was built (is libbenchmark-dev installed?)" >&2
   exit 1
 fi
-"$build/bench/bench_triangulation" --benchmark_counters_tabular=true "$@"
+# BENCH=name runs one of them (triangulation, refinement, arap, posture); default all.
+for b in "${benches[@]}"; do
+  [[ -x "$b" ]] || continue
+  if [[ -n "${BENCH:-}" && "$(basename "$b")" != "bench_${BENCH}" ]]; then continue; fi
+  echo "== $(basename "$b")"
+  "$b" --benchmark_counters_tabular=true "$@"
+done

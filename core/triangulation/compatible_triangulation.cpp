@@ -31,7 +31,7 @@ constexpr int kMaxLinks = 64;
 // How many of the best common diagonals by angle are also judged by clearance.
 constexpr size_t kClearanceTrials = 16;
 // How many of the best link paths are judged by whether their children need more Steiner points.
-constexpr size_t kSolvedTrials = 12;
+constexpr size_t kSolvedTrials = 4;
 // Alternatives tried per sub-polygon pair when a subtree fails, and the total retry budget.
 constexpr size_t kAlternatives = 4;
 constexpr int kMaxRetries = 2000;
@@ -150,10 +150,40 @@ private:
         has_reflex[s] = has_reflex[s] || is_reflex_angle(angle[s].back());
       }
     }
+    std::vector<int> candidates;  // local vertices reflex in either polygon
+    for (int i = 0; i < n; ++i)
+      if (is_reflex_angle(angle[0][i]) || is_reflex_angle(angle[1][i])) candidates.push_back(i);
+
+    // Sight lines: of every vertex when the Steiner-free table is built, else of the candidates;
+    // inherited through diagonal splits, so most nodes walk their triangulation for few vertices.
+    const bool tabulate = n <= options_.optimal_max_vertices && n > 3;
     std::unique_ptr<PolygonVisibility> walker[2];
+    for (int s = 0; s < 2; ++s) {
+      if (!node.vis[s]) node.vis[s].emplace();
+      auto need = [&](int i) {
+        if (node.vis[s]->count(node.ids[i])) return;
+        std::vector<int> seen;
+        for (int j : walker_for(s, poly, walker)->visible_vertices(i)) seen.push_back(node.ids[j]);
+        std::sort(seen.begin(), seen.end());
+        (*node.vis[s])[node.ids[i]] = std::move(seen);
+      };
+      if (tabulate)
+        for (int i = 0; i < n; ++i) need(i);
+      else
+        for (int i : candidates) need(i);
+    }
+    std::unordered_map<int, int> local_of;
+    for (int i = 0; i < n; ++i) local_of[node.ids[i]] = i;
+
     std::optional<SteinerFreeTable> table;  // Steiner-free solutions of the node's sub-polygons
-    if (n <= options_.optimal_max_vertices && n > 3) {
-      table.emplace(poly[0], poly[1], *walker_for(0, poly, walker), *walker_for(1, poly, walker));
+    if (tabulate) {
+      std::vector<std::vector<int>> seen[2];
+      for (int s = 0; s < 2; ++s) {
+        seen[s].resize(n);
+        for (int i = 0; i < n; ++i)
+          for (int g : node.vis[s]->at(node.ids[i])) seen[s][i].push_back(local_of.at(g));
+      }
+      table.emplace(poly[0], poly[1], seen[0], seen[1]);
       if (table->solvable(0, n - 1)) {
         ++stats_.leaves;
         ++stats_.optimal_leaves;
@@ -170,24 +200,6 @@ private:
       }
     }
 
-    std::vector<int> candidates;  // local vertices reflex in either polygon
-    for (int i = 0; i < n; ++i)
-      if (is_reflex_angle(angle[0][i]) || is_reflex_angle(angle[1][i])) candidates.push_back(i);
-
-    for (int s = 0; s < 2; ++s) {
-      if (node.vis[s]) continue;
-      VisibilityLists lists;
-      for (int i : candidates) {
-        std::vector<int> seen;
-        for (int j : walker_for(s, poly, walker)->visible_vertices(i)) seen.push_back(node.ids[j]);
-        std::sort(seen.begin(), seen.end());
-        lists[node.ids[i]] = std::move(seen);
-      }
-      node.vis[s] = std::move(lists);
-    }
-
-    std::unordered_map<int, int> local_of;
-    for (int i = 0; i < n; ++i) local_of[node.ids[i]] = i;
     auto chord_score = [&](int s, int a, int b) {
       return std::min(split_angle(poly[s], a, poly[s][b] - poly[s][a]),
                       split_angle(poly[s], b, poly[s][a] - poly[s][b]));

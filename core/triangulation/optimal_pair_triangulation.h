@@ -19,6 +19,11 @@ public:
   /// @param[in] vp, vq  their visibility structures
   SteinerFreeTable(const std::vector<Vec2>& p, const std::vector<Vec2>& q, const PolygonVisibility& vp,
                    const PolygonVisibility& vq);
+  /// The same from sight lines already known: seen_p[i] lists the vertices that vertex i of p sees
+  /// (PolygonVisibility::visible_vertices), seen_q likewise.
+  SteinerFreeTable(const std::vector<Vec2>& p, const std::vector<Vec2>& q,
+                   const std::vector<std::vector<int>>& seen_p,
+                   const std::vector<std::vector<int>>& seen_q);
 
   /// Best smallest angle (radians) over Steiner-free compatible triangulations of the sub-polygon
   /// i, i+1, ..., j (indices mod n) closed by the chord j-i; 0 when there is none.
