@@ -17,25 +17,20 @@ for p in "${packages[@]}"; do
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
 
-if ((${#missing[@]} > 0)); then
-  echo "setup: installing ${missing[*]}"
-  sudo=()
+apt_install() {  # apt_install WHY PACKAGE...: one apt-get update, then the packages
+  local why=$1
+  shift
+  echo "setup: installing $* ($why)"
+  local sudo=()
   if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
   "${sudo[@]}" apt-get update -qq
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-    --no-install-recommends "${missing[@]}" >/dev/null
-fi
+    --no-install-recommends "$@" >/dev/null
+}
 
+if ((${#missing[@]} > 0)); then apt_install "build and test dependencies" "${missing[@]}"; fi
 # The Khronos glTF-Validator (npm) checks arap-interp's glTF output in the CLI tests.
-if ! command -v npm >/dev/null 2>&1; then
-  missing_npm=(nodejs npm)
-  echo "setup: installing ${missing_npm[*]} (for the glTF validator)"
-  sudo=()
-  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
-  "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-    --no-install-recommends "${missing_npm[@]}" >/dev/null
-fi
+if ! command -v npm >/dev/null 2>&1; then apt_install "for the glTF validator" nodejs npm; fi
 if [[ ! -d "$build/npm/node_modules/gltf-validator" ]]; then
   echo "setup: installing gltf-validator into $build/npm/"
   mkdir -p "$build/npm"
