@@ -164,21 +164,29 @@ int RefinementMesh::add_vertex(const Vec2& s, const Vec2& t) {
   return num_vertices() - 1;
 }
 
-bool RefinementMesh::try_flip(int a, int b) {
+std::optional<RefinementMesh::FlipQuad> RefinementMesh::flip_quad(int a, int b) const {
   const auto [t1, t2] = edge_triangles(a, b);
-  if (t1 < 0 || t2 < 0) return false;
+  if (t1 < 0 || t2 < 0) return std::nullopt;
   const auto third = [&](int t) {
     for (const int v : tris_[t])
       if (v != a && v != b) return v;
     return -1;
   };
   const int c = third(t1), d = third(t2);
-  if (edge_triangles(c, d)[0] >= 0 || edge_triangles(d, c)[0] >= 0) return false;
+  if (edge_triangles(c, d)[0] >= 0 || edge_triangles(d, c)[0] >= 0) return std::nullopt;
+  // t1 = (a, b, c) and t2 = (b, a, d) become (c, a, d) and (d, b, c): positive exactly when the
+  // quadrilateral a, d, b, c is strictly convex.
+  for (const auto& P : pos_)
+    if (!positive(P[c], P[a], P[d]) || !positive(P[d], P[b], P[c])) return std::nullopt;
+  return FlipQuad{t1, t2, c, d};
+}
+
+bool RefinementMesh::try_flip(int a, int b) {
+  const auto quad = flip_quad(a, b);
+  if (!quad) return false;
+  const auto [t1, t2, c, d] = *quad;
   std::vector<double> before, after;
   for (const auto& P : pos_) {
-    // t1 = (a, b, c) and t2 = (b, a, d) become (c, a, d) and (d, b, c): positive exactly when the
-    // quadrilateral a, d, b, c is strictly convex.
-    if (!positive(P[c], P[a], P[d]) || !positive(P[d], P[b], P[c])) return false;
     add_angles(P[a], P[b], P[c], before);
     add_angles(P[b], P[a], P[d], before);
     add_angles(P[c], P[a], P[d], after);
@@ -191,17 +199,9 @@ bool RefinementMesh::try_flip(int a, int b) {
 }
 
 bool RefinementMesh::try_flip_and_smooth(int a, int b) {
-  const auto [t1, t2] = edge_triangles(a, b);
-  if (t1 < 0 || t2 < 0) return false;
-  const auto third = [&](int t) {
-    for (const int v : tris_[t])
-      if (v != a && v != b) return v;
-    return -1;
-  };
-  const int c = third(t1), d = third(t2);
-  if (edge_triangles(c, d)[0] >= 0 || edge_triangles(d, c)[0] >= 0) return false;
-  for (const auto& P : pos_)
-    if (!positive(P[c], P[a], P[d]) || !positive(P[d], P[b], P[c])) return false;
+  const auto flip = flip_quad(a, b);
+  if (!flip) return false;
+  const auto [t1, t2, c, d] = *flip;
   const std::array<int, 4> quad{a, b, c, d};
   std::vector<int> region;
   for (const int v : quad) region.insert(region.end(), vertex_tris_[v].begin(), vertex_tris_[v].end());

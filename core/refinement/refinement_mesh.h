@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/geometry/vec2.h"
@@ -88,6 +89,12 @@ private:
   int add_vertex(const Vec2& s, const Vec2& t);
   bool smooth_side(int side, int v);
   int flip_from(std::vector<std::array<int, 2>> stack);
+  /// The flip of interior edge a-b: triangles t1 = (a, b, c) and t2 = (b, a, d), when c-d is not
+  /// an edge yet and the quadrilateral a, d, b, c is strictly convex in both meshes.
+  struct FlipQuad {
+    int t1, t2, c, d;
+  };
+  std::optional<FlipQuad> flip_quad(int a, int b) const;
 
   std::vector<Vec2> pos_[2];
   std::vector<std::array<int, 3>> tris_;
