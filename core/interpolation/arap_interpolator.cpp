@@ -64,6 +64,12 @@ void check_mesh(const CompatibleMesh& mesh) {
   }
 }
 
+/// A factorised weighted normal matrix of eq. 4.10.
+struct WeightedSystem {
+  Eigen::VectorXd coupling;  // column of L at the fixed vertex, without its row
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+};
+
 }  // namespace
 
 struct ArapInterpolator::Impl {
@@ -75,10 +81,81 @@ struct ArapInterpolator::Impl {
   Eigen::VectorXd weights;    // centroid weights w_i
   int fixed = 0;              // the vertex eliminated from the system
   std::vector<int> reduced;   // vertex -> unknown index, -1 for the fixed vertex
-  Eigen::VectorXd coupling;   // column of L at the fixed vertex, without its row
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  WeightedSystem system;      // factorised with unit weights
   mutable Eigen::Matrix<double, Eigen::Dynamic, 2> rhs, reduced_rhs;
+
+  /// Factorises sum_f w_f G_f^T G_f without the fixed vertex.
+  void factorise(const Eigen::VectorXd& w, WeightedSystem& out) const;
+  /// Triangles f of V with det B_f <= ratio * det A_f(t): folded for ratio 0, squeezed to a
+  /// sliver of their prescribed shape for a small ratio > 0.
+  std::vector<int> squeezed(double t, const Points2& V, double ratio) const;
+  /// Solves eq. 4.10 with triangle weights w at time t into out (translation not yet fixed).
+  void solve(double t, const Eigen::VectorXd& w, const WeightedSystem& sys, Points2& out) const;
 };
+
+void ArapInterpolator::Impl::factorise(const Eigen::VectorXd& w, WeightedSystem& out) const {
+  const int nv = static_cast<int>(mesh.source.rows());
+  std::vector<Eigen::Triplet<double>> entries;
+  out.coupling = Eigen::VectorXd::Zero(nv - 1);
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
+    const Eigen::Matrix3d local = w[f] * (gradients[f].transpose() * gradients[f]);
+    for (int i = 0; i < 3; ++i) {
+      const int ri = reduced[mesh.triangles(f, i)];
+      if (ri < 0) continue;
+      for (int j = 0; j < 3; ++j) {
+        const int rj = reduced[mesh.triangles(f, j)];
+        if (rj >= 0) {
+          entries.emplace_back(ri, rj, local(i, j));
+        } else {
+          out.coupling[ri] += local(i, j);
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> L(nv - 1, nv - 1);
+  L.setFromTriplets(entries.begin(), entries.end());
+  out.solver.compute(L);
+  if (out.solver.info() != Eigen::Success) {
+    throw SolverError("ARAP normal matrix factorisation failed (is the mesh connected?)");
+  }
+}
+
+std::vector<int> ArapInterpolator::Impl::squeezed(double t, const Points2& V, double ratio) const {
+  std::vector<int> out;
+  const Mat2 I = Mat2::Identity();
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
+    const int a = mesh.triangles(f, 0), b = mesh.triangles(f, 1), c = mesh.triangles(f, 2);
+    const double det_b =
+        edge_matrix(V, a, b, c).determinant() / edge_matrix(mesh.source, a, b, c).determinant();
+    if (!(det_b > ratio * ((1.0 - t) * I + t * stretch[f]).determinant())) {
+      out.push_back(static_cast<int>(f));
+    }
+  }
+  return out;
+}
+
+void ArapInterpolator::Impl::solve(double t, const Eigen::VectorXd& w, const WeightedSystem& sys,
+                                   Points2& out) const {
+  const int nv = static_cast<int>(mesh.source.rows());
+  rhs.setZero(nv, 2);
+  const Mat2 I = Mat2::Identity();
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
+    const Mat2 At = rotation(t * assignment.angles[f]) * ((1.0 - t) * I + t * stretch[f]);
+    // d/dv of w ||V G^T - At||^2 gives G^T-weighted rows: rhs_i += w At g_i.
+    const Eigen::Matrix<double, 2, 3> contribution = w[f] * (At * gradients[f]);
+    for (int k = 0; k < 3; ++k) rhs.row(mesh.triangles(f, k)) += contribution.col(k).transpose();
+  }
+  const Eigen::RowVector2d fixed_at = (1.0 - t) * mesh.source.row(fixed) + t * mesh.target.row(fixed);
+  reduced_rhs.resize(nv - 1, 2);
+  for (int i = 0; i < nv; ++i) {
+    if (reduced[i] >= 0) reduced_rhs.row(reduced[i]) = rhs.row(i);
+  }
+  reduced_rhs -= sys.coupling * fixed_at;
+  const Eigen::Matrix<double, Eigen::Dynamic, 2> x = sys.solver.solve(reduced_rhs);
+  if (sys.solver.info() != Eigen::Success) throw SolverError("ARAP back-substitution failed");
+  out.resize(nv, 2);
+  for (int i = 0; i < nv; ++i) out.row(i) = reduced[i] >= 0 ? x.row(reduced[i]) : fixed_at;
+}
 
 ArapInterpolator::ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -126,29 +203,7 @@ ArapInterpolator::ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions
   for (int i = 0, k = 0; i < nv; ++i) {
     if (i != m.fixed) m.reduced[i] = k++;
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  m.coupling = Eigen::VectorXd::Zero(nv - 1);
-  for (int f = 0; f < nf; ++f) {
-    const Eigen::Matrix3d local = m.gradients[f].transpose() * m.gradients[f];
-    for (int i = 0; i < 3; ++i) {
-      const int ri = m.reduced[mesh.triangles(f, i)];
-      if (ri < 0) continue;
-      for (int j = 0; j < 3; ++j) {
-        const int rj = m.reduced[mesh.triangles(f, j)];
-        if (rj >= 0) {
-          entries.emplace_back(ri, rj, local(i, j));
-        } else {
-          m.coupling[ri] += local(i, j);
-        }
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> L(nv - 1, nv - 1);
-  L.setFromTriplets(entries.begin(), entries.end());
-  m.solver.compute(L);
-  if (m.solver.info() != Eigen::Success) {
-    throw SolverError("ARAP normal matrix factorisation failed (is the mesh connected?)");
-  }
+  m.factorise(Eigen::VectorXd::Ones(nf), m.system);
   m.rhs.resize(nv, 2);
 }
 
@@ -181,26 +236,30 @@ void ArapInterpolator::evaluate(double t, Points2& out) const {
     out = straight;
     return;
   }
-  const int nv = static_cast<int>(m.mesh.source.rows());
-  m.rhs.setZero(nv, 2);
-  const Mat2 I = Mat2::Identity();
-  for (Eigen::Index f = 0; f < m.mesh.triangles.rows(); ++f) {
-    const Mat2 At = rotation(t * m.assignment.angles[f]) * ((1.0 - t) * I + t * m.stretch[f]);
-    // d/dv of ||V G^T - At||^2 gives G^T-weighted rows: rhs_i += At * g_i.
-    const Eigen::Matrix<double, 2, 3> contribution = At * m.gradients[f];
-    for (int k = 0; k < 3; ++k)
-      m.rhs.row(m.mesh.triangles(f, k)) += contribution.col(k).transpose();
+  const Eigen::VectorXd unit = Eigen::VectorXd::Ones(m.mesh.triangles.rows());
+  m.solve(t, unit, m.system, out);
+  // Untangling: eq. 4.10 is a least-squares compromise and can fold a triangle whose neighbours
+  // pull apart. Every target map A_f(t) has a positive determinant, so raising the weight of the
+  // folded triangles pulls them toward it; re-solve with the new weights until none is folded.
+  const double ratio = m.options.untangle_ratio;
+  std::vector<int> bad = m.squeezed(t, out, ratio);
+  if (!bad.empty() && m.options.untangle_rounds > 0) {
+    std::size_t best = m.squeezed(t, out, 0.0).size();
+    Eigen::VectorXd w = unit;
+    WeightedSystem sys;
+    Points2 trial;
+    for (int round = 0; round < m.options.untangle_rounds && best > 0; ++round) {
+      for (int f : bad) w[f] *= m.options.untangle_factor;
+      m.factorise(w, sys);
+      m.solve(t, w, sys, trial);
+      bad = m.squeezed(t, trial, ratio);
+      const std::size_t folded = m.squeezed(t, trial, 0.0).size();
+      if (folded < best) {
+        best = folded;
+        out = trial;
+      }
+    }
   }
-  const Eigen::RowVector2d fixed_at = straight.row(m.fixed);
-  m.reduced_rhs.resize(nv - 1, 2);
-  for (int i = 0; i < nv; ++i) {
-    if (m.reduced[i] >= 0) m.reduced_rhs.row(m.reduced[i]) = m.rhs.row(i);
-  }
-  m.reduced_rhs -= m.coupling * fixed_at;
-  const Eigen::Matrix<double, Eigen::Dynamic, 2> x = m.solver.solve(m.reduced_rhs);
-  if (m.solver.info() != Eigen::Success) throw SolverError("ARAP back-substitution failed");
-  out.resize(nv, 2);
-  for (int i = 0; i < nv; ++i) out.row(i) = m.reduced[i] >= 0 ? x.row(m.reduced[i]) : fixed_at;
   if (m.options.anchor < 0) {
     const Eigen::RowVector2d shift = m.weights.transpose() * (straight - out);
     out.rowwise() += shift;

@@ -25,6 +25,15 @@ struct ArapOptions {
   /// vertex i) / (3 * source area), the same weights at every t, so the frame is the energy
   /// minimiser translated. K >= 0: vertex K moves on a straight line from source to target.
   int anchor = -1;
+  /// Untangling (not in the thesis): when the frame at t has folded triangles (det B_f <= 0),
+  /// the weights in eq. 4.10 of the triangles squeezed below untangle_ratio of their prescribed
+  /// area change (det B_f <= ratio * det A_f(t), the folded ones included) are multiplied by
+  /// untangle_factor and the frame is solved again (a new factorisation), up to untangle_rounds
+  /// times; the frame with the fewest folded triangles is kept. 0 rounds: plain eq. 4.10.
+  /// Frames without folds cost one determinant per triangle extra.
+  int untangle_rounds = 12;
+  double untangle_factor = 8.0;
+  double untangle_ratio = 0.1;
 };
 
 /// Factorises once, then evaluates any t in [0, 1]. Per triangle f the affine map A_f from the
@@ -32,7 +41,8 @@ struct ArapOptions {
 /// A_f(t) = R(t beta_f) ((1 - t) I + t S_f); the vertices V(t) minimise
 /// sum_f || B_f(t) - A_f(t) ||_F^2 (eq. 4.10, unweighted), where B_f(t) maps the source triangle
 /// onto the triangle of V(t). The normal matrix (a #V by #V Laplacian without the fixed vertex)
-/// is factorised by SimplicialLDLT; each evaluate() is one right-hand side and back-substitution.
+/// is factorised by SimplicialLDLT; each evaluate() is one right-hand side and back-substitution
+/// (plus the untangling rounds of ArapOptions when the frame folds).
 /// evaluate(0) and evaluate(1) return the source and target verbatim.
 class ArapInterpolator {
 public:

@@ -33,6 +33,14 @@ foreach(mesh spiral_stick human_airplane)
     ARGS ${A}/${mesh}.json --frames 101 --ease smoothstep -o @OUT@/frames.json
     CHECK1 frames @OUT@/frames.json --mesh ${A}/${mesh}.json --count 101 --max-inverted 0)
 endforeach()
+# The 64-vertex silhouette pair folds under plain eq. 4.10 even with bfs; untangling removes it.
+cli_test(${ai} "silhouettes: plain eq. 4.10 folds 2 triangles"
+  ARGS ${A}/human_airplane_png.json --frames 101 --untangle-rounds 0 --report @OUT@/report.json
+       -o @OUT@/frames.json
+  CHECK1 report @OUT@/report.json summary.max_inverted=2)
+cli_test(${ai} "silhouettes: untangled frames fold none"
+  ARGS ${A}/human_airplane_png.json --frames 101 -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/human_airplane_png.json --count 101 --max-inverted 0)
 cli_test(${ai} "report keys"
   ARGS ${A}/bar_270.json --frames 3 --report @OUT@/report.json -o @OUT@/frames.json
   CHECK1 report @OUT@/report.json tool=\"arap-interp\" "method=\"arap\"" rotation.start_triangle

@@ -80,6 +80,12 @@ inline void add_args(CLI::App& app, Args& a) {
       ->type_name("DEG")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 60.0));
+  app.add_option("--untangle-rounds", a.arap.untangle_rounds,
+                 "Re-solves of a frame that folds, with the squeezed triangles weighted up "
+                 "(0: plain eq. 4.10)")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
   app.add_option("--anchor", a.anchor,
                  "Translation: centroid (area-weighted centroid on a straight line) or a vertex "
                  "index moving on a straight line")
