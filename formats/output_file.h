@@ -16,7 +16,7 @@ namespace morphkit {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 
-/// Same for binary content already in memory (PNG bytes, glTF buffers).
+/// Same for content already in memory (JSON text, PNG bytes, glTF buffers).
 void write_bytes_atomically(const std::string& path, const std::string& bytes);
 
 /// Reads a whole file ("-" = stdin) into a string.

@@ -3,7 +3,9 @@
 """Draws the project's own silhouettes into testdata/silhouettes/ (standard library only).
 
 White shape on black, like the Kimia database: human.png and airplane.png (128x128, the demo pair),
-blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests).
+blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests). Also colour textures in the
+same pixel frame as the demo pair, human_texture.png and airplane_texture.png (RGB, 128x128), which
+morph-render maps onto the morph.
 Re-running it rewrites the same bytes.
 """
 import math
@@ -61,20 +63,50 @@ def cross(x, y):
     return abs(x - 15.5) <= 4 and 3 <= y <= 28 or abs(y - 15.5) <= 4 and 3 <= x <= 28
 
 
+def human_colour(x, y):
+    """Skin-coloured head and hands, a striped red shirt, blue trousers; dark grey around."""
+    if ellipse(x, y, 64, 18, 9, 10) or capsule(x, y, 64, 26, 64, 32, 4):
+        eye = ellipse(x, y, 60.5, 16, 1.5, 1.5) or ellipse(x, y, 67.5, 16, 1.5, 1.5)
+        return (40, 30, 30) if eye else (236, 188, 150)
+    if y >= 64 and (capsule(x, y, 58, 64, 50, 116, 5.5) or capsule(x, y, 70, 64, 78, 116, 5.5)):
+        return (40, 70, 150) if y < 108 else (50, 40, 35)
+    if capsule(x, y, 54, 36, 34, 64, 4.5) or capsule(x, y, 74, 36, 94, 64, 4.5):
+        if y > 58:
+            return (236, 188, 150)
+    stripe = int(y) // 4 % 2
+    return (200, 40, 50) if stripe else (240, 200, 60)
+
+
+def airplane_colour(x, y):
+    """A silver fuselage with blue windows along it, red wing tips and a red-striped tail."""
+    if in_polygon(x, y, WING) and not ellipse(x, y, 64, 64, 7, 56):
+        return (210, 40, 40) if x < 24 or x > 104 else (170, 175, 185)
+    if in_polygon(x, y, TAIL) and not ellipse(x, y, 64, 64, 7, 56):
+        return (210, 40, 40) if int(x) // 4 % 2 else (235, 235, 240)
+    if abs(x - 64) < 1.6 and 16 < y < 100 and int(y) % 6 < 3:
+        return (40, 90, 200)
+    return (40, 60, 110) if y < 18 else (200, 205, 215)
+
+
 def raster(shape, size):
     """8-bit rows; a pixel is white when its centre is inside the shape."""
     return [bytes(255 if shape(x + 0.5, y + 0.5) else 0 for x in range(size)) for y in range(size)]
 
 
-def write_png(path, rows):
+def colour_raster(colour, size):
+    """RGB rows of colour(x, y) at every pixel centre (the texture covers the whole frame)."""
+    return [bytes(c for x in range(size) for c in colour(x + 0.5, y + 0.5)) for y in range(size)]
+
+
+def write_png(path, rows, colour_type=0):
     def chunk(kind, data):
         body = kind + data
         return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-    height, width = len(rows), len(rows[0])
+    height, width = len(rows), len(rows[0]) // (3 if colour_type == 2 else 1)
     raw = b"".join(b"\x00" + row for row in rows)
     with open(path, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\n")
-        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)))
+        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)))
         f.write(chunk(b"IDAT", zlib.compress(raw, 9)))
         f.write(chunk(b"IEND", b""))
 
@@ -93,6 +125,8 @@ def main():
     os.makedirs(out, exist_ok=True)
     write_png(os.path.join(out, "human.png"), raster(human, 128))
     write_png(os.path.join(out, "airplane.png"), raster(airplane, 128))
+    write_png(os.path.join(out, "human_texture.png"), colour_raster(human_colour, 128), 2)
+    write_png(os.path.join(out, "airplane_texture.png"), colour_raster(airplane_colour, 128), 2)
     write_plain_pgm(os.path.join(out, "blob.pgm"), raster(blob, 32))
     write_plain_pgm(os.path.join(out, "cross.pgm"), raster(cross, 32))
     return 0

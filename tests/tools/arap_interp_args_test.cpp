@@ -16,13 +16,7 @@ using morphkit::tools::arap_interp::Ease;
 const std::string kMesh = MORPHKIT_TESTDATA_DIR "/arap-interp/square_fan.json";
 
 Args parse(std::vector<std::string> args) {
-  args.insert(args.begin(), "arap-interp");
-  morphkit::test::ToolArgv argv(args);
-  CLI::App app;
-  Args a;
-  add_args(app, a);
-  app.parse(argv.argc(), argv.argv());
-  return a;
+  return morphkit::test::parse_tool_args<Args>("arap-interp", std::move(args), add_args);
 }
 
 }  // namespace

@@ -18,13 +18,7 @@ const std::string kSquare = MORPHKIT_TESTDATA_DIR "/polygons/square.json";
 const std::string kQuad = MORPHKIT_TESTDATA_DIR "/polygons/quad.json";
 
 Args parse(std::vector<std::string> args) {
-  args.insert(args.begin(), "ct-triangulate");
-  morphkit::test::ToolArgv argv(args);
-  CLI::App app;
-  Args a;
-  add_args(app, a);
-  app.parse(argv.argc(), argv.argv());
-  return a;
+  return morphkit::test::parse_tool_args<Args>("ct-triangulate", std::move(args), add_args);
 }
 
 }  // namespace

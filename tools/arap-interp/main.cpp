@@ -131,9 +131,9 @@ int run(const Args& a) {
   if (!a.obj_dir.empty()) write_obj_sequence(a.obj_dir, morph);
   if (!a.report.empty()) {
     const Report report = make_report(a, morph, r, factorise.count(), frames.count());
-    write_file_atomically(a.report, [&](std::ostream& o) { o << report.to_json(); });
+    write_bytes_atomically(a.report, report.to_json());
   }
-  write_file_atomically(a.output, [&](std::ostream& o) { o << json.str(); });
+  write_bytes_atomically(a.output, json.str());
   return 0;
 }
 

@@ -132,8 +132,8 @@ int run(const Args& a) {
     }
   }
   if (!a.report.empty())
-    write_file_atomically(a.report, [&](std::ostream& o) { o << report.to_json(); });
-  write_file_atomically(a.output, [&](std::ostream& o) { o << json.str(); });
+    write_bytes_atomically(a.report, report.to_json());
+  write_bytes_atomically(a.output, json.str());
   return 0;
 }
 

@@ -96,8 +96,8 @@ int run(const Args& a) {
            std::to_string(pruned) + " samples pruned by budgeting");
 
   if (!a.report.empty())
-    write_file_atomically(a.report, [&](std::ostream& o) { o << r.to_json(); });
-  write_file_atomically(a.output, [&](std::ostream& o) { o << json.str(); });
+    write_bytes_atomically(a.report, r.to_json());
+  write_bytes_atomically(a.output, json.str());
   return 0;
 }
 
