@@ -116,14 +116,18 @@ RotationAssignment assign_rotations(const Triangles& F, const Eigen::VectorXd& b
           if (!thin[g]) pending.push_back(g);
         }
       }
-      // Left over: a region behind thin triangles (entered through one) or a separate part.
-      int next = steadiest(beta, [&](int f) {
-        if (visited[f] || thin[f]) return false;
+      // Left over: a region behind thin triangles, entered through the steadiest unvisited
+      // triangle next to a visited one (a triangle that is not thin if there is one, else a thin
+      // one as a last resort), wrapped against that neighbour; or else a separate part.
+      const auto touches_visited = [&](int f) {
+        if (visited[f]) return false;
         for (int g : adj.neighbours[f]) {
           if (visited[g]) return true;
         }
         return false;
-      });
+      };
+      int next = steadiest(beta, [&](int f) { return !thin[f] && touches_visited(f); });
+      if (next < 0) next = steadiest(beta, touches_visited);
       if (next >= 0) {
         for (int g : adj.neighbours[next]) {
           if (visited[g]) {

@@ -85,6 +85,32 @@ TEST_CASE("assign_rotations: propagate and bfs agree where a consistent assignme
   }
 }
 
+TEST_CASE("assign_rotations: bfs stays consistent when most or all triangles are thin") {
+  // A mesh of long thin triangles (the bar of bench_arap) has no reference triangle to spread
+  // from: bfs must still enter every thin region next to what it has visited, never a raw atan2.
+  const Triangles F = grid(8);
+  Eigen::VectorXd truth(F.rows()), beta(F.rows());
+  for (int f = 0; f < F.rows(); ++f) {
+    const int quad = f / 2, i = quad % 8, j = quad / 8;
+    truth[f] = 0.45 * (i + j);
+    beta[f] = naive(truth[f]);
+  }
+  for (int pattern = 0; pattern < 3; ++pattern) {
+    INFO("pattern " << pattern);
+    Eigen::VectorXd min_angle(F.rows());
+    for (int f = 0; f < F.rows(); ++f) {
+      const int quad = f / 2, i = quad % 8;
+      const bool thin = pattern == 0 || (pattern == 1 && i % 3 != 0) || (pattern == 2 && f != 5);
+      min_angle[f] = thin ? 2 : 45;
+    }
+    const RotationAssignment b = assign_rotations(F, beta, min_angle, with(RotationMethod::bfs));
+    CHECK(b.largest_jump < 1.0);
+    const double shift = b.angles[0] - truth[0];
+    CHECK((b.angles - truth - Eigen::VectorXd::Constant(F.rows(), shift)).cwiseAbs().maxCoeff() <
+          1e-12);
+  }
+}
+
 TEST_CASE(
     "assign_rotations: bfs turns less than propagate when a long thin triangle is in the way") {
   // Start at triangle 0 (-1.0); triangle 7 is a sliver whose extracted angle (2.0) is within pi of
