@@ -26,9 +26,11 @@ using morphkit::RotationMethod;
 
 double relative_error(const Points2& a, const Points2& b) { return (a - b).norm() / b.norm(); }
 
+// Plain eq. 4.10 (no untangling), so that what the rotations alone achieve is tested.
 ArapOptions rotation(RotationMethod method) {
   ArapOptions o;
   o.rotation.method = method;
+  o.untangle_rounds = 0;
   return o;
 }
 
@@ -118,6 +120,15 @@ TEST_CASE("ArapInterpolator: a bar bent through 270 degrees, bfs without inversi
   CHECK(arap.evaluate(1.0) == mesh.target);
   CHECK(relative_error(arap.evaluate(1.0 - 1e-13), mesh.target) < 1e-9);
   CHECK(relative_error(arap.evaluate(1e-13), mesh.source) < 1e-9);
+}
+
+TEST_CASE("ArapInterpolator: a bar of long thin triangles bent through 270 degrees, bfs alone") {
+  // 150 samples a side: every triangle's smallest angle is below the 5-degree thin threshold.
+  const auto [P, Q] = morphkit::test::bent_bar(150, 270);
+  const CompatibleMesh mesh = morphkit::test::triangulated(P, Q);
+  const ArapInterpolator arap(mesh, rotation(RotationMethod::bfs));
+  CHECK(arap.rotation_assignment().largest_jump < 1.0);
+  CHECK(most_inverted(mesh, rotation(RotationMethod::bfs), 100) == 0);
 }
 
 TEST_CASE("ArapInterpolator: spiral to stick and human to airplane, bfs without inversions") {
