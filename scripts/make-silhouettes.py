@@ -5,7 +5,8 @@
 White shape on black, like the Kimia database: human.png and airplane.png (128x128, the demo pair),
 blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests). Also colour textures in the
 same pixel frame as the demo pair, human_texture.png and airplane_texture.png (RGB, 128x128), which
-morph-render maps onto the morph.
+morph-render maps onto the morph. With --batch DIR it writes instead the small silhouette folder
+of the batch workflow test (workflow/Snakefile) into DIR.
 Re-running it rewrites the same bytes.
 """
 import math
@@ -35,24 +36,37 @@ def in_polygon(x, y, poly):
     return inside
 
 
-def human(x, y):
-    return (ellipse(x, y, 64, 18, 9, 10)                 # head
-            or capsule(x, y, 64, 26, 64, 32, 4)          # neck
-            or ellipse(x, y, 64, 50, 13, 20)             # torso
-            or capsule(x, y, 54, 36, 34, 64, 4.5)        # left arm
-            or capsule(x, y, 74, 36, 94, 64, 4.5)        # right arm
-            or capsule(x, y, 58, 64, 50, 116, 5.5)       # left leg
-            or capsule(x, y, 70, 64, 78, 116, 5.5))      # right leg
+def human(x, y, hand_y=64, foot_dx=8):
+    return (ellipse(x, y, 64, 18, 9, 10)                            # head
+            or capsule(x, y, 64, 26, 64, 32, 4)                     # neck
+            or ellipse(x, y, 64, 50, 13, 20)                        # torso
+            or capsule(x, y, 54, 36, 34, hand_y, 4.5)               # left arm
+            or capsule(x, y, 74, 36, 94, hand_y, 4.5)               # right arm
+            or capsule(x, y, 58, 64, 58 - foot_dx, 116, 5.5)        # left leg
+            or capsule(x, y, 70, 64, 70 + foot_dx, 116, 5.5))       # right leg
 
 
 WING = [(58, 54), (70, 54), (120, 74), (120, 82), (70, 72), (58, 72), (8, 82), (8, 74)]
 TAIL = [(60, 100), (68, 100), (90, 112), (90, 117), (68, 112), (60, 112), (38, 117), (38, 112)]
 
 
-def airplane(x, y):
+def airplane(x, y, sweep=0):
+    wing = [(px, py + sweep * abs(px - 64) / 56) for px, py in WING]
     return (ellipse(x, y, 64, 64, 7, 56)
-            or in_polygon(x, y, WING)
+            or in_polygon(x, y, wing)
             or in_polygon(x, y, TAIL))
+
+
+# The small folder of the batch workflow test (CLASS_INSTANCE stems, docs/batch.md): two poses of
+# the human, two airplanes, and a class of two empty images that ct-triangulate must refuse.
+BATCH = {
+    "human_1": lambda x, y: human(x, y),
+    "human_2": lambda x, y: human(x, y, hand_y=30, foot_dx=14),
+    "airplane_1": lambda x, y: airplane(x, y),
+    "airplane_2": lambda x, y: airplane(x, y, sweep=14),
+    "empty_1": lambda x, y: False,
+    "empty_2": lambda x, y: False,
+}
 
 
 def blob(x, y):
@@ -120,6 +134,14 @@ def write_plain_pgm(path, rows):
 
 
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--batch":
+        os.makedirs(sys.argv[2], exist_ok=True)
+        for stem, shape in BATCH.items():
+            write_png(os.path.join(sys.argv[2], stem + ".png"), raster(shape, 128))
+        return 0
+    if len(sys.argv) != 1:
+        print("usage: make-silhouettes.py [--batch DIR]", file=sys.stderr)
+        return 2
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
     out = os.path.join(root, "testdata", "silhouettes")
     os.makedirs(out, exist_ok=True)

@@ -29,6 +29,8 @@ apt_install() {  # apt_install WHY PACKAGE...: one apt-get update, then the pack
 }
 
 if ((${#missing[@]} > 0)); then apt_install "build and test dependencies" "${missing[@]}"; fi
+# Snakemake drives the batch workflow (workflow/Snakefile, scripts/batch.sh) and its CI test.
+if ! command -v snakemake >/dev/null 2>&1; then apt_install "for the batch workflow" snakemake; fi
 # The Khronos glTF-Validator (npm) checks arap-interp's glTF output in the CLI tests.
 if ! command -v npm >/dev/null 2>&1; then apt_install "for the glTF validator" nodejs npm; fi
 if [[ ! -d "$build/npm/node_modules/gltf-validator" ]]; then

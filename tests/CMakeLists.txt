@@ -32,3 +32,4 @@ morphkit_test_executable(tools_tests DIRS tools LIBS morphkit_tools_common morph
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+add_subdirectory(workflow)
