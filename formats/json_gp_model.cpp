@@ -76,7 +76,8 @@ void write_gp_model_json(std::ostream& out, const PostureModel& model) {
       << ", \"nearest\": " << o.mixture.nearest << ", \"budget_kl\": " << num(o.mixture.budget_kl)
       << ", \"seed\": " << o.mixture.seed
       << ", \"max_iterations\": " << o.mixture.fit.max_iterations
-      << ", \"full\": " << (o.full ? "true" : "false") << "},\n  \"joints\": [";
+      << ", \"full\": " << (o.full ? "true" : "false")
+      << (o.incremental ? ", \"incremental\": true" : "") << "},\n  \"joints\": [";
   for (int j = 0; j < kJointCount; ++j) out << (j ? ", \"" : "\"") << kJointNames[j] << "\"";
   out << "],\n  \"reference_skeleton\": ";
   write_matrix(out, model.reference, "    ");
@@ -133,6 +134,12 @@ PostureModel read_gp_model_json(const std::string& path) {
   const Json& full = check.member(o, "options", "full");
   if (!full.is_boolean()) check.fail("options.full", "expected true or false");
   model.options.full = full.get<bool>();
+  if (o.contains("incremental")) {
+    if (!o.at("incremental").is_boolean())
+      check.fail("options.incremental", "expected true or false");
+    model.options.incremental = o.at("incremental").get<bool>();
+  }
+  const bool grown = model.options.incremental;
 
   const Json& joints = check.array(check.member(root, "", "joints"), "joints", kJointCount);
   for (int j = 0; j < kJointCount; ++j) {
@@ -153,7 +160,11 @@ PostureModel read_gp_model_json(const std::string& path) {
     const int d = joint_feature_dimension(j);
     check.integer(check.member(m, at, "feature_dimension"), at + ".feature_dimension", d, d);
     const std::string rat = at + ".regions";
-    const Json& regions = check.array(check.member(m, at, "regions"), rat, mo.regions);
+    const Json& regions = grown ? check.array(check.member(m, at, "regions"), rat)
+                                : check.array(check.member(m, at, "regions"), rat, mo.regions);
+    if (grown && static_cast<int>(regions.size()) < mo.regions) {
+      check.fail(rat, "fewer regions than options.regions");
+    }
     std::vector<LocalGpMixture::Region> rs;
     for (std::size_t q = 0; q < regions.size(); ++q) {
       const std::string qa = JsonChecker::index(rat, q);
@@ -172,7 +183,7 @@ PostureModel read_gp_model_json(const std::string& path) {
       const Json& inputs = check.array(check.member(r, qa, "inputs"), f("inputs"));
       const long n = static_cast<long>(inputs.size());
       if (n < 1) check.fail(f("inputs"), "a local model needs at least one sample");
-      if (mo.samples > 0 && !model.options.full && n > mo.samples) {
+      if (mo.samples > 0 && !model.options.full && !grown && n > mo.samples) {
         check.fail(f("inputs"), "more samples than options.samples");
       }
       Eigen::MatrixXd X = read_matrix(check, inputs, f("inputs"), n, d);

@@ -129,6 +129,27 @@ GaussianProcess GaussianProcess::from_parts(Eigen::MatrixXd X, Eigen::MatrixXd Y
   return gp;
 }
 
+void GaussianProcess::append(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& y) {
+  const Eigen::Index n = X_.rows();
+  if (x.size() != X_.cols() || y.size() != Y_.cols())
+    throw InvalidInput("GaussianProcess::append: sample shape differs from the training data");
+  const Eigen::VectorXd k = gp_kernel(X_, x, h_);
+  const double k_new = gp_kernel(x, x, h_)(0, 0) + 1.0 / h_.beta;
+  const Eigen::VectorXd u = L_.triangularView<Eigen::Lower>().solve(k);
+  const double u2 = k_new - u.squaredNorm();
+  if (!(u2 > 0)) throw SolverError("GaussianProcess::append: covariance not positive definite");
+  L_.conservativeResize(n + 1, n + 1);
+  L_.col(n).setZero();
+  L_.row(n).head(n) = u.transpose();
+  L_(n, n) = std::sqrt(u2);
+  X_.conservativeResize(n + 1, Eigen::NoChange);
+  X_.row(n) = x;
+  Y_.conservativeResize(n + 1, Eigen::NoChange);
+  Y_.row(n) = y;
+  alpha_ = L_.triangularView<Eigen::Lower>().solve(Y_);
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha_);
+}
+
 void GaussianProcess::predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean,
                               double* variance) const {
   const Eigen::RowVectorXd k = gp_kernel(x, X_, h_);

@@ -40,6 +40,13 @@ public:
   static GaussianProcess from_parts(Eigen::MatrixXd X, Eigen::MatrixXd Y, GpHyperparameters h,
                                     Eigen::MatrixXd L, Eigen::MatrixXd alpha);
 
+  /// Appends one training sample (x: 1 by d, y: 1 by m) with the hyper-parameters unchanged,
+  /// extending the Cholesky factor by one row in O(n^2) (thesis eqs. 5.15-5.17; L = U^T) and
+  /// recomputing alpha by two triangular solves, O(n^2 m). Equals refactorising the n + 1 samples
+  /// up to rounding. @throws InvalidInput on a shape mismatch; SolverError if K_new is not
+  /// positive definite (u_*^2 <= 0).
+  void append(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& y);
+
   /// Predictive mean (1 by m, eq. 5.8) and latent variance (eq. 5.9, without the noise 1/beta).
   void predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean, double* variance) const;
 

@@ -80,36 +80,86 @@ LocalGpMixture LocalGpMixture::train(const Eigen::MatrixXd& X, const Eigen::Matr
   return LocalGpMixture(std::move(regions), options.nearest);
 }
 
-void LocalGpMixture::predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean,
-                             double* variance) const {
+std::vector<int> LocalGpMixture::nearest_regions(const Eigen::RowVectorXd& x,
+                                                 std::vector<double>* d2) const {
   const int q = static_cast<int>(regions_.size());
   const int l = std::min(nearest_, q);
-  std::vector<double> d2(q);
-  for (int r = 0; r < q; ++r) d2[r] = (x - regions_[r].centre).squaredNorm();
+  std::vector<double>& d = *d2;
+  d.resize(q);
+  for (int r = 0; r < q; ++r) d[r] = (x - regions_[r].centre).squaredNorm();
   std::vector<int> order(q);
   std::iota(order.begin(), order.end(), 0);
   std::partial_sort(order.begin(), order.begin() + l, order.end(),
-                    [&](int a, int b) { return d2[a] < d2[b] || (d2[a] == d2[b] && a < b); });
-  // Weights: eq. 5.10 with each local model's own W let a model with long length scales claim
-  // inputs far from its data (eq. 5.23 error on unseen simulated pairs 0.112 m against 0.060 m
-  // for this rule, tests/core/posture/train_posture_model_test.cpp). Instead: a Gaussian of the
-  // squared distance relative to that of the nearest centre, times the local model's confidence
-  // (prior variance over predictive variance), so a model only counts where it has data.
+                    [&](int a, int b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
+  order.resize(l);
+  return order;
+}
+
+double LocalGpMixture::similarity(int q, const Eigen::RowVectorXd& x) const {
+  const Eigen::RowVectorXd diff = x - regions_.at(q).centre;
+  const Eigen::VectorXd& w = regions_[q].gp.hyperparameters().w;
+  return std::exp(-0.5 * (diff.array().square() * w.transpose().array()).sum());
+}
+
+void LocalGpMixture::set_nearest(int nearest) {
+  if (nearest < 1) throw InvalidInput("LocalGpMixture: nearest must be at least 1");
+  nearest_ = nearest;
+}
+
+int LocalGpMixture::append(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& y,
+                           double new_region_below, int max_samples) {
+  std::vector<double> d2;
+  const std::vector<int> order = nearest_regions(x, &d2);
+  int best = order[0];
+  double best_similarity = -1;
+  for (int r : order) {
+    const double s = similarity(r, x);
+    if (s > best_similarity) best_similarity = s, best = r;
+  }
+  if (best_similarity <= new_region_below) {
+    GaussianProcess gp(x, y, regions_[best].gp.hyperparameters());
+    regions_.push_back(Region{x, std::move(gp)});
+    return static_cast<int>(regions_.size()) - 1;
+  }
+  Region& region = regions_[best];
+  if (max_samples > 0 && region.gp.inputs().rows() >= max_samples) return -1;
+  region.gp.append(x, y);
+  region.centre = region.gp.inputs().colwise().mean();
+  return best;
+}
+
+void LocalGpMixture::predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean,
+                             double* variance) const {
+  std::vector<double> d2;
+  const std::vector<int> order = nearest_regions(x, &d2);
+  const int l = static_cast<int>(order.size());
+  // kRelativeDistance: eq. 5.10 with each local model's own W lets a model with long length
+  // scales claim inputs far from its data; weighting by the predictive variance fails the same way
+  // (such a model is confident everywhere). scripts/eval-posture.sh, spatial term only, eq. 5.23
+  // error in cm on held-out seeds of walk / wave / turn: eq. 5.10 weights 9.34 / 5.23 / 15.12,
+  // this rule 3.10 / 0.60 / 9.74.
   const double d_min = std::max(d2[order[0]], 1e-12);
-  Eigen::RowVectorXd mu = Eigen::RowVectorXd::Zero(regions_[0].gp.targets().cols());
-  Eigen::RowVectorXd second = mu;
+  std::vector<double> w(l);
   double total = 0;
   for (int i = 0; i < l; ++i) {
-    Eigen::RowVectorXd m;
-    double v = 0;
-    const GaussianProcess& gp = regions_[order[i]].gp;
-    gp.predict(x, &m, &v);
-    const double w =
-        std::exp(-2.0 * (d2[order[i]] - d_min) / d_min) / (v / gp.hyperparameters().theta0 + 1e-3);
-    mu += w * m;
-    second += w * (m.array().square() + v).matrix();
-    total += w;
+    w[i] = weights_ == MixtureWeights::kSimilarity
+               ? similarity(order[i], x)
+               : std::exp(-4.0 * (d2[order[i]] - d_min) / d_min);
+    total += w[i];
   }
+  if (!(total > 0)) std::fill(w.begin(), w.end(), 1.0), total = l;
+  Eigen::RowVectorXd mu = Eigen::RowVectorXd::Zero(regions_[0].gp.targets().cols());
+  Eigen::RowVectorXd second = mu, m;
+  double used = 0;
+  for (int i = 0; i < l; ++i) {
+    if (w[i] < 1e-9 * total) continue;  // no visible contribution: skip the O(S^2) prediction
+    double v = 0;
+    regions_[order[i]].gp.predict(x, &m, variance ? &v : nullptr);
+    mu += w[i] * m;
+    if (variance) second += w[i] * (m.array().square() + v).matrix();
+    used += w[i];
+  }
+  total = used;
   mu /= total;
   if (mean) *mean = mu;
   if (variance) *variance = std::max((second / total - mu.array().square().matrix()).mean(), 0.0);

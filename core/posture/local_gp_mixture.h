@@ -19,6 +19,17 @@ struct LocalGpMixtureOptions {
   GpFitOptions fit;        ///< per local model
 };
 
+/// How predict() weighs the L nearest local models.
+enum class MixtureWeights {
+  /// Default: exp(-4 (|x - C_l|^2 - d_min) / d_min), d_min the squared distance to the nearest
+  /// centre: a Gaussian of the distance relative to the nearest one (local_gp_mixture.cpp says
+  /// why not eq. 5.10 and gives the measurements).
+  kRelativeDistance,
+  /// Thesis eqs. 5.10-5.13: similarity(l) = exp(-1/2 (x - C_l)^T W_l (x - C_l)) with the ARD
+  /// weights W_l of model l, normalised over the L models (uniform if every similarity is 0).
+  kSimilarity,
+};
+
 struct LocalGpMixtureStats {
   int samples = 0;  ///< training samples given
   int used = 0;     ///< samples held by the local models after the S cap and budgeting
@@ -30,7 +41,7 @@ struct LocalGpMixtureStats {
 /// Local mixture of GPs for one joint (thesis 5.2.2, Algorithm 5.1): k-means into Q regions,
 /// one GP per region with its own hyper-parameters; a prediction combines the L local models
 /// whose centres are nearest (eqs. 5.12-5.13), weighted by closeness relative to the nearest
-/// centre and by each model's confidence at x (local_gp_mixture.cpp says why not eq. 5.10).
+/// centre by default, or by the similarity of eq. 5.10 (MixtureWeights).
 class LocalGpMixture {
 public:
   struct Region {
@@ -54,12 +65,31 @@ public:
   /// Weighted mean (1 by m) and variance (mixture variance averaged over the outputs).
   void predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean, double* variance) const;
 
+  /// Eq. 5.10 for region q: exp(-1/2 (x - C_q)^T W_q (x - C_q)), W_q its GP's ARD weights.
+  double similarity(int q, const Eigen::RowVectorXd& x) const;
+
+  /// Incremental learning, thesis Algorithm 5.2: among the L nearest regions, the one with the
+  /// highest similarity (eq. 5.10) gets (x, y) appended (GaussianProcess::append, O(S^2)) and its
+  /// centre becomes the mean of its inputs; if every similarity is at most `new_region_below`, a
+  /// new one-sample region centred at x starts, with the hyper-parameters of the most similar.
+  /// A region already holding `max_samples` samples (> 0) takes no more: nothing happens.
+  /// @return the region that changed (regions().size() - 1 for a new one), or -1 for none.
+  int append(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd& y, double new_region_below,
+             int max_samples);
+
+  void set_nearest(int nearest);  ///< @throws InvalidInput if nearest < 1
+  void set_weights(MixtureWeights weights) { weights_ = weights; }
+
   const std::vector<Region>& regions() const { return regions_; }
   int nearest() const { return nearest_; }
+  MixtureWeights weights() const { return weights_; }
 
 private:
+  std::vector<int> nearest_regions(const Eigen::RowVectorXd& x, std::vector<double>* d2) const;
+
   std::vector<Region> regions_;
   int nearest_ = 3;
+  MixtureWeights weights_ = MixtureWeights::kRelativeDistance;
 };
 
 }  // namespace morphkit

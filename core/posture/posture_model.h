@@ -10,6 +10,9 @@ namespace morphkit {
 struct PostureModelOptions {
   LocalGpMixtureOptions mixture;  ///< Q, S, L, budget, seed (defaults there)
   bool full = false;              ///< one full GP per joint (the baseline): Q = 1 and no S cap
+  /// Updated by incremental learning (posture-correct --incremental): a joint may hold more than
+  /// Q regions and a region more than S samples. Default false.
+  bool incremental = false;
 };
 
 /// A trained posture model (written by posture-train, formats/json_gp_model.h): per joint, a

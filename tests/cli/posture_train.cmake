@@ -46,3 +46,7 @@ cli_test(${pt} "unwritable -o" RC 4
 cli_test(${pt} "usage: two inputs from stdin" RC 2 ARGS --pair - - -o @OUT@/model.json STDERR_REGEX "stdin")
 cli_test(${pt} "Kinect file from stdin" STDIN ${D}/walk_kinect.csv
   ARGS --pair - ${D}/walk_mocap.csv ${small} -o @OUT@/model.json FILES @OUT@/model.json)
+cli_test(${pt} "--max-iterations caps the fit and is stored"
+  ARGS --pair ${D}/walk_kinect.csv ${D}/walk_mocap.csv ${small} --max-iterations 3
+       -o @OUT@/model.json
+  CHECK1 report @OUT@/model.json options.max_iterations=3)

@@ -60,6 +60,11 @@ inline void add_args(CLI::App& app, Args& a) {
       ->type_name("N")
       ->check(CLI::Range(0, 2147483647))
       ->capture_default_str();
+  app.add_option("--max-iterations", a.model.mixture.fit.max_iterations,
+                 "L-BFGS-B iterations at most per local GP fit")
+      ->type_name("N")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
   app.add_flag("--full", a.model.full, "Train one full GP per joint (the baseline; slow)");
   app.add_option("--report", a.report, "Write per-joint training statistics as JSON")
       ->type_name("FILE")

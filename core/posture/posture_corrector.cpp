@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/posture/posture_corrector.h"
+
+#include <climits>
+#include <string>
+
+#include "core/errors.h"
+#include "core/posture/joint_features.h"
+#include "core/posture/normalisation.h"
+#include "core/posture/retarget.h"
+
+namespace morphkit {
+
+PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOptions& options)
+    : model_(std::move(model)), options_(options) {
+  if (model_.joints.size() != static_cast<std::size_t>(kJointCount)) {
+    throw InvalidInput("posture model has " + std::to_string(model_.joints.size()) +
+                       " joints, not 20");
+  }
+  if (options_.nearest < 1 || options_.neighbours < 1 || options_.calibration_frames < 1) {
+    throw InvalidInput(
+        "posture corrector: nearest, neighbours and calibration frames must be >= 1");
+  }
+  // Also validates the weights before the first frame.
+  minimise_posture_energy(JointEnergy{}, options_.weights);
+  for (LocalGpMixture& mixture : model_.joints) {
+    mixture.set_nearest(options_.nearest);
+    mixture.set_weights(options_.mixture_weights);
+  }
+  if (options_.spatial != SpatialPredictor::kGp) {
+    const int k = options_.spatial == SpatialPredictor::kMeanOffset ? INT_MAX : options_.neighbours;
+    for (const LocalGpMixture& mixture : model_.joints) {
+      Eigen::Index n = 0;
+      for (const auto& r : mixture.regions()) n += r.gp.inputs().rows();
+      const auto& first = mixture.regions()[0].gp;
+      Eigen::MatrixXd X(n, first.inputs().cols()), Y(n, first.targets().cols());
+      Eigen::Index i = 0;
+      for (const auto& r : mixture.regions()) {
+        X.middleRows(i, r.gp.inputs().rows()) = r.gp.inputs();
+        Y.middleRows(i, r.gp.inputs().rows()) = r.gp.targets();
+        i += r.gp.inputs().rows();
+      }
+      baselines_.emplace_back(std::move(X), std::move(Y), k);
+    }
+  }
+}
+
+Skeleton PostureCorrector::fill_missing(const Skeleton& kinect, JointStates* states) const {
+  bool missing[kJointCount];
+  int left = 0;
+  for (int j = 0; j < kJointCount; ++j) {
+    missing[j] = (*states)[j] == 0 || !kinect.row(j).allFinite();
+    if (missing[j]) (*states)[j] = 0, ++left;
+  }
+  if (left == kJointCount) throw InvalidInput("no joint of the frame is tracked");
+  // A missing joint keeps the bone of the previous frame (or of the reference skeleton) to a
+  // known neighbour; repeated until every joint is placed, since the neighbour may be filled too.
+  const Skeleton& bones = raw_.empty() ? model_.reference : raw_.back();
+  const auto bone = [&](int j) -> Eigen::RowVector3d {
+    return bones.row(j) - bones.row(kJointParent[j]);
+  };
+  Skeleton s = kinect;
+  while (left > 0) {
+    for (int j = 0; j < kJointCount; ++j) {
+      if (!missing[j]) continue;
+      const int p = kJointParent[j];
+      if (p >= 0 && !missing[p]) {
+        s.row(j) = s.row(p) + bone(j);
+      } else {
+        int child = -1;
+        for (int c = 0; c < kJointCount && child < 0; ++c)
+          if (kJointParent[c] == j && !missing[c]) child = c;
+        if (child < 0) continue;
+        s.row(j) = s.row(child) - bone(child);
+      }
+      missing[j] = false;
+      --left;
+    }
+  }
+  return s;
+}
+
+CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStates& states) {
+  JointStates st = states;
+  const Skeleton k = fill_missing(kinect, &st);
+  if (frames_ < options_.calibration_frames) {
+    const BoneLengths l = bone_lengths(k);
+    for (int j = 1; j < kJointCount; ++j) {
+      if (st[j] == 2 && st[kJointParent[j]] == 2)
+        calibration_sum_[j] += l[j], ++calibration_count_[j];
+    }
+  }
+  const BoneLengths reference = bone_lengths(model_.reference);
+  BoneLengths l0 = reference;
+  if (!options_.reference_lengths) {
+    for (int j = 1; j < kJointCount; ++j)
+      if (calibration_count_[j] > 0) l0[j] = calibration_sum_[j] / calibration_count_[j];
+  }
+  const std::size_t h = raw_.size();
+  CorrectedFrame out;
+  out.reliability = joint_reliability(k, st, h >= 1 ? &raw_[h - 1] : nullptr,
+                                      h >= 2 ? &raw_[h - 2] : nullptr, l0, options_.reliability);
+
+  const Normalisation t = Normalisation::of(k);
+  const Skeleton X = retarget(t.apply(k), reference);
+  const bool temporal = corrected_.size() >= 2;
+  Skeleton yt = Skeleton::Zero();
+  if (temporal) yt = 2 * t.apply(corrected_[1]) - t.apply(corrected_[0]) - X;
+  Skeleton M = X;
+  for (int j = 0; j < kJointCount; ++j) {
+    const Eigen::RowVectorXd x = joint_features(X, j);
+    Eigen::RowVectorXd mu;
+    double variance = 0;
+    if (options_.spatial == SpatialPredictor::kGp) {
+      model_.joints[j].predict(x, &mu, &variance);
+    } else {
+      mu = baselines_[j].predict(x);
+    }
+    JointEnergy e;
+    e.spatial_mean = mu.head<3>();
+    e.has_temporal = temporal;
+    e.temporal_offset = yt.row(j);
+    e.reliability = out.reliability[j];
+    const Eigen::RowVector3d y = minimise_posture_energy(e, options_.weights);
+    M.row(j) += y;
+    if (options_.incremental && options_.spatial == SpatialPredictor::kGp &&
+        out.reliability[j] >= options_.incremental_reliability &&
+        variance <= options_.incremental_variance &&
+        model_.joints[j].append(x, y, options_.new_region_similarity,
+                                options_.max_region_samples) >= 0) {
+      ++out.appended;
+    }
+  }
+  if (out.appended > 0) model_.options.incremental = true;
+  appended_ += out.appended;
+  out.skeleton = t.invert(M);
+
+  raw_.push_back(k);
+  corrected_.push_back(out.skeleton);
+  if (raw_.size() > 2) raw_.pop_front();
+  if (corrected_.size() > 2) corrected_.pop_front();
+  ++frames_;
+  return out;
+}
+
+}  // namespace morphkit

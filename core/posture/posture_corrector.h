@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <deque>
+#include <vector>
+
+#include "core/posture/joint_reliability.h"
+#include "core/posture/nearest_neighbour_offsets.h"
+#include "core/posture/posture_energy.h"
+#include "core/posture/posture_model.h"
+
+namespace morphkit {
+
+/// Where the spatial prediction mu of each joint comes from.
+enum class SpatialPredictor {
+  kGp,                ///< the model's local GP mixtures (eq. 5.13)
+  kMeanOffset,        ///< baseline (a): the mean offset of the model's stored training samples
+  kNearestNeighbours  ///< baseline (b): the mean offset of the k nearest stored samples
+};
+
+struct PostureCorrectorOptions {
+  PostureEnergyWeights weights;  ///< w_S, w_T, w_R (0.6 / 0.2 / 0.2)
+  int nearest = 9;               ///< L, local models per prediction (thesis 5.2.2: 9)
+  MixtureWeights mixture_weights = MixtureWeights::kRelativeDistance;
+  SpatialPredictor spatial = SpatialPredictor::kGp;
+  int neighbours = 5;              ///< k of kNearestNeighbours
+  int calibration_frames = 30;     ///< bone lengths l0: mean over the first frames' tracked bones
+  bool reference_lengths = false;  ///< use the model's reference bone lengths as l0 instead
+  JointReliabilityOptions reliability;
+  bool incremental = false;              ///< Algorithm 5.2 after every frame (kGp only)
+  double incremental_reliability = 0.9;  ///< a joint is confident at this reliability or more
+  double incremental_variance = 1e-4;    ///< ... and at most this predictive variance, m^2
+  double new_region_similarity = 1e-3;   ///< w_similar: below it a new local model starts
+  int max_region_samples = 100;          ///< a local model takes no more samples past this
+};
+
+/// One corrected frame.
+struct CorrectedFrame {
+  Skeleton skeleton;        ///< camera space, metres, always finite
+  Reliability reliability;  ///< per joint, [0, 1]
+  int appended = 0;         ///< samples added by incremental learning on this frame
+};
+
+/// Per-frame posture reconstruction (thesis 5.2.3-5.2.5): a Kinect frame goes into model space
+/// (normalised, retargeted to the reference bone lengths); each joint's offset minimises
+/// w_S E_S + w_T E_T + w_R E_R exactly (minimise_posture_energy()); the result is mapped back to
+/// camera space. Keeps the last two corrected frames (E_T), the bone-length calibration
+/// (reliability) and, with `incremental`, updates the model. Not-tracked joints (state 0) and
+/// joints with a non-finite coordinate are filled before normalisation: from the parent along
+/// the previous frame's bone, or along the reference bone on a first frame, and get
+/// reliability 0.
+class PostureCorrector {
+public:
+  /// @throws InvalidInput if the model has not 20 joints or an option is out of range.
+  PostureCorrector(PostureModel model, const PostureCorrectorOptions& options = {});
+
+  /// Corrects the next frame of a stream. @throws InvalidInput if no joint is usable or the
+  /// frame cannot be normalised (hip and shoulder axes vertical).
+  CorrectedFrame correct(const Skeleton& kinect, const JointStates& states);
+
+  const PostureModel& model() const { return model_; }
+  int appended() const { return appended_; }  ///< samples added so far
+
+private:
+  Skeleton fill_missing(const Skeleton& kinect, JointStates* states) const;
+
+  PostureModel model_;
+  PostureCorrectorOptions options_;
+  std::vector<NearestNeighbourOffsets> baselines_;
+  BoneLengths calibration_sum_ = BoneLengths::Zero();
+  BoneLengths calibration_count_ = BoneLengths::Zero();
+  std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space
+  std::deque<Skeleton> corrected_;  // last two corrected frames, camera space
+  int frames_ = 0;
+  int appended_ = 0;
+};
+
+}  // namespace morphkit

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The posture evaluation of thesis 5.3 on simulated pairs (posture-sim): trains on walk, wave and
+# turn (seed 1, SECONDS each), corrects held-out clips of the same motions with other seeds
+# (2 and 3: other step lengths, phases and noise), and prints the eq. 5.23 error in cm per
+# motion for: raw Kinect; the two trivial baselines, (a) the per-joint mean training offset and
+# (b) k-nearest neighbours (k = 5), both on every training sample (taken from the full-GP model,
+# which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
+# with the eq. 5.10 weights, and incremental; the full GP. Then a motion missing from the
+# database: trained on walk and wave only, turn corrected offline and incrementally.
+# Usage: scripts/eval-posture.sh [SECONDS]   (default 10; uses $MORPHKIT_BUILD_DIR, default
+# build/, as is; the full GP is trained with --max-iterations 20 to keep it to a few minutes;
+# about 10 minutes in all on 2 cores)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${MORPHKIT_BUILD_DIR:-$root/build}"
+bin="$build/bin"
+seconds="${1:-10}"
+for t in posture-sim posture-train posture-correct posture-eval; do
+  [[ -x "$bin/$t" ]] || { echo "eval-posture: $bin/$t not built (run scripts/setup.sh)"; exit 1; }
+done
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp"
+
+motions=(walk wave turn)
+seeds=(2 3)
+for m in "${motions[@]}"; do
+  "$bin/posture-sim" --motion "$m" --seconds "$seconds" --seed 1 -k "train_$m.k.csv" -m "train_$m.m.csv"
+  for s in "${seeds[@]}"; do
+    "$bin/posture-sim" --motion "$m" --seconds "$seconds" --seed "$s" -k "test_${m}_$s.k.csv" \
+      -m "test_${m}_$s.m.csv"
+  done
+done
+printf 'train_walk.k.csv train_walk.m.csv\ntrain_wave.k.csv train_wave.m.csv\n' > known.txt
+cp known.txt all.txt
+printf 'train_turn.k.csv train_turn.m.csv\n' >> all.txt
+"$bin/posture-train" --list all.txt -o lgp.json --report lgp_train.json
+"$bin/posture-train" --list all.txt --full --max-iterations 20 -o full.json --report full_train.json
+"$bin/posture-train" --list known.txt -o known.json
+
+S=(--w-temporal 0 --w-reliability 0)
+# row NAME MODEL MOTIONS -- posture-correct options: the mean eq. 5.23 error (cm) per motion.
+row() {
+  local name="$1" model="$2" list="$3"
+  shift 3
+  local errors=""
+  for m in $list; do
+    for s in "${seeds[@]}"; do
+      local input="test_${m}_$s.k.csv"
+      if [[ "$model" != raw ]]; then
+        "$bin/posture-correct" "$model" "$input" "$@" -o corrected.csv
+        input=corrected.csv
+      fi
+      errors+=" $("$bin/posture-eval" "$input" "test_${m}_$s.m.csv" | awk 'NR == 2 { print $1 }')"
+    done
+  done
+  # The mean over the seeds per motion, then over the motions (the clips have equal lengths).
+  echo "$errors" | awk -v name="$name" -v k="${#seeds[@]}" '{
+    line = sprintf("%-34s", name); total = 0; n = 0
+    for (i = 1; i <= NF; i += k) {
+      sum = 0; for (j = 0; j < k; ++j) sum += $(i + j)
+      line = line sprintf(" %7.2f", sum / k); total += sum / k; ++n
+    }
+    print line sprintf(" %7.2f", total / n) }'
+}
+
+echo "eq. 5.23 error (cm), held-out seeds ${seeds[*]}, ${seconds} s per clip; training ${seconds} s per motion"
+printf '%-34s %7s %7s %7s %7s\n' method walk wave turn mean
+row "Kinect (raw)" raw "${motions[*]}"
+row "(a) mean offset" full.json "${motions[*]}" --method mean-offset "${S[@]}"
+row "(b) kNN, k = 5" full.json "${motions[*]}" --method knn "${S[@]}"
+row "LGP  S" lgp.json "${motions[*]}" "${S[@]}"
+row "LGP  S+T" lgp.json "${motions[*]}" --w-reliability 0
+row "LGP  S+R" lgp.json "${motions[*]}" --w-temporal 0
+row "LGP  S+T+R" lgp.json "${motions[*]}"
+row "LGP  S+T+R incremental" lgp.json "${motions[*]}" --incremental
+row "LGP  S, eq. 5.10 weights" lgp.json "${motions[*]}" --thesis-weights "${S[@]}"
+row "full GP  S" full.json "${motions[*]}" "${S[@]}"
+row "full GP  S+T+R" full.json "${motions[*]}"
+echo
+echo "motion missing from the database (trained on walk and wave only)"
+printf '%-34s %7s %7s\n' method turn mean
+row "Kinect (raw)" raw turn
+row "LGP  S" known.json turn "${S[@]}"
+row "LGP  S+T+R offline" known.json turn
+row "LGP  S+T+R incremental" known.json turn --incremental
+echo
+python3 - lgp_train.json full_train.json <<'PY'
+import json, sys
+lgp, full = (json.load(open(f)) for f in sys.argv[1:])
+print(f"training on {lgp['frames']} frames: LGP (Q=30, S=50) {lgp['seconds']:.1f} s, "
+      f"full GP (20 L-BFGS-B iterations) {full['seconds']:.1f} s")
+PY

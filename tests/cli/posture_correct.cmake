@@ -1,0 +1,58 @@
+# CLI tests of posture-correct (docs/man/posture-correct.md), included by tests/cli/CMakeLists.txt.
+# walk_model.json: posture-train --pair walk_kinect.csv walk_mocap.csv --regions 2 --samples 6.
+set(D @DATA@/posture)
+set(pc posture-correct)
+set(M ${D}/walk_model.json)
+
+cli_test(${pc} "help prints usage on stdout" ARGS --help STDOUT_REGEX "--incremental.*--save-model")
+cli_test(${pc} "version" ARGS --version STDOUT_REGEX "^posture-correct \\(morphkit\\) 0\\.1\\.0\n$")
+
+cli_test(${pc} "corrects a file to stdout, mocap columns"
+  ARGS ${M} ${D}/walk_kinect.csv
+  STDOUT_REGEX "^frame,time,HipCenter_x,HipCenter_y,HipCenter_z,Spine_x,[^\n]*FootRight_z\n0,0,")
+cli_test(${pc} "reads the Kinect stream from stdin, writes -o and a report"
+  STDIN ${D}/walk_kinect.csv ARGS ${M} - -o @OUT@/c.csv --report @OUT@/r.json STDOUT empty
+  FILES @OUT@/c.csv CHECK1 report @OUT@/r.json frames=60 appended=0)
+cli_test(${pc} "--with-reliability adds a column per joint"
+  ARGS ${M} ${D}/walk_kinect.csv --with-reliability
+  STDOUT_REGEX "HipCenter_z,HipCenter_reliability,Spine_x.*FootRight_reliability\n")
+cli_test(${pc} "not-tracked and NaN joints, also on the first frame"
+  ARGS ${M} ${D}/walk_kinect_missing.csv -o @OUT@/c.csv --report @OUT@/r.json
+  CHECK1 report @OUT@/r.json frames=60)
+cli_test(${pc} "a mocap CSV (no states) is all tracked"
+  ARGS ${M} ${D}/walk_mocap.csv -o @OUT@/c.csv FILES @OUT@/c.csv)
+foreach(method mean-offset knn)
+  cli_test(${pc} "baseline --method ${method}"
+    ARGS ${M} ${D}/walk_kinect.csv --method ${method} --w-temporal 0 --w-reliability 0
+         -o @OUT@/c.csv FILES @OUT@/c.csv)
+endforeach()
+cli_test(${pc} "--thesis-weights and --nearest"
+  ARGS ${M} ${D}/walk_kinect.csv --thesis-weights --nearest 2 -o @OUT@/c.csv FILES @OUT@/c.csv)
+cli_test(${pc} "--incremental learns and saves a model that reads back"
+  ARGS ${M} ${D}/walk_kinect.csv --incremental --confident-reliability 0.5
+       --confident-variance 1 -o @OUT@/c.csv --save-model @OUT@/m.json --report @OUT@/r.json
+  FILES @OUT@/m.json CHECK1 report @OUT@/m.json options.incremental=true)
+cli_test(${pc} "deterministic: identical bytes on a second run"
+  ARGS ${M} ${D}/walk_kinect.csv --incremental -o @OUT@/c.csv --save-model @OUT@/m.json
+  REPEAT @OUT@/c.csv @OUT@/m.json)
+
+# --- bad input: exit 3, one line naming the file (and the line for CSV errors)
+foreach(bad missing_column duplicated_column unknown_joint time_not_increasing field_count)
+  cli_test(${pc} "bad input: ${bad}" RC 3 OUT_EMPTY
+    ARGS ${M} ${D}/${bad}.csv -o @OUT@/c.csv STDERR_REGEX "${bad}\\.csv: line [0-9]+")
+endforeach()
+cli_test(${pc} "bad input: a model of another skeleton is refused" RC 3 OUT_EMPTY
+  ARGS ${D}/other_skeleton_model.json ${D}/walk_kinect.csv -o @OUT@/c.csv
+  STDERR_REGEX "other_skeleton_model\\.json: joints\\[0\\]: expected \"HipCenter\"")
+cli_test(${pc} "bad input: a skeleton CSV as the model" RC 3 OUT_EMPTY
+  ARGS ${D}/walk_kinect.csv ${D}/walk_kinect.csv -o @OUT@/c.csv STDERR_REGEX "walk_kinect\\.csv")
+cli_test(${pc} "bad input: missing file" RC 3 OUT_EMPTY
+  ARGS ${M} ${D}/no_such.csv -o @OUT@/c.csv STDERR_REGEX "no_such\\.csv")
+
+# --- usage errors: exit 2; unwritable output: exit 4
+cli_test(${pc} "usage: no model" RC 2 ARGS)
+cli_test(${pc} "usage: unknown method" RC 2 ARGS ${M} ${D}/walk_kinect.csv --method forest)
+cli_test(${pc} "usage: two inputs from stdin" RC 2 ARGS - - STDERR_REGEX "stdin")
+cli_test(${pc} "usage: negative weight" RC 2 ARGS ${M} ${D}/walk_kinect.csv --w-temporal -1)
+cli_test(${pc} "unwritable -o" RC 4
+  ARGS ${M} ${D}/walk_kinect.csv -o /nonexistent-dir/c.csv STDERR_REGEX "/nonexistent-dir/c\\.csv")

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// posture-correct: corrects a Kinect skeleton stream with a trained posture model, one row
+// written and flushed per frame (docs/man/posture-correct.md).
+#include <sstream>
+#include <string>
+
+#include "core/errors.h"
+#include "formats/json_gp_model.h"
+#include "formats/output_file.h"
+#include "formats/report.h"
+#include "formats/skeleton_csv_stream.h"
+#include "tools/common/log.h"
+#include "tools/common/run_tool.h"
+#include "tools/posture-correct/args.h"
+
+namespace morphkit::tools::posture_correct {
+namespace {
+
+constexpr const char* kTool = "posture-correct";
+
+int run(const Args& a) {
+  const Log log(kTool, a.verbosity);
+  PostureCorrector corrector(read_gp_model_json(a.model), a.corrector);
+  SkeletonCsvReader reader(a.kinect, /*allow_nan=*/true);
+  long frames = 0;
+  double reliability = 0;
+  write_file_atomically(a.output, [&](std::ostream& out) {
+    SkeletonCsvWriter writer(out, false, a.with_reliability, /*flush_rows=*/true);
+    SkeletonRow row;
+    while (reader.next(&row)) {
+      CorrectedFrame c;
+      try {
+        c = corrector.correct(row.skeleton, row.states);
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(reader.name() + ": line " + std::to_string(reader.line()) + ": " +
+                           e.what());
+      }
+      row.skeleton = c.skeleton;
+      row.reliability = c.reliability;
+      writer.write(row);
+      ++frames;
+      reliability += c.reliability.mean();
+    }
+  });
+  log.info("corrected " + std::to_string(frames) + " frames; " +
+           std::to_string(corrector.appended()) + " samples learnt");
+  if (!a.report.empty()) {
+    Report r;
+    r.set("tool", kTool);
+    r.set("frames", frames);
+    r.set("mean_reliability", frames > 0 ? reliability / frames : 0.0);
+    r.set("appended", corrector.appended());
+    r.set("options.w_spatial", a.corrector.weights.spatial);
+    r.set("options.w_temporal", a.corrector.weights.temporal);
+    r.set("options.w_reliability", a.corrector.weights.reliability);
+    r.set("options.nearest", a.corrector.nearest);
+    r.set("options.incremental", a.corrector.incremental);
+    write_file_atomically(a.report, [&](std::ostream& o) { o << r.to_json(); });
+  }
+  if (!a.save_model.empty()) {
+    write_file_atomically(a.save_model,
+                          [&](std::ostream& o) { write_gp_model_json(o, corrector.model()); });
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace morphkit::tools::posture_correct
+
+int main(int argc, char** argv) {
+  using namespace morphkit::tools::posture_correct;
+  Args args;
+  return morphkit::tools::run_tool(
+      kTool, "Correct Kinect skeletons with a trained posture model", argc, argv,
+      [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+}

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// posture-eval's command line (docs/man/posture-eval.md).
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/posture/skeleton.h"
+#include "tools/common/input_file.h"
+#include "tools/common/output_file.h"
+#include "tools/common/verbosity_flag.h"
+
+namespace morphkit::tools::posture_eval {
+
+struct Args {
+  std::vector<std::string> files;       ///< INPUT... TRUTH (positional, the last is the truth)
+  std::string report;                   ///< --report: JSON; "" writes none
+  std::string plot;                     ///< --plot: per-frame error PNG; "" draws none
+  std::vector<std::string> trajectory;  ///< --trajectory JOINT FILE.png
+  int verbosity = 0;
+};
+
+inline void add_args(CLI::App& app, Args& a) {
+  app.add_option("FILES", a.files,
+                 "Skeleton CSVs to evaluate (corrected or raw Kinect), then the truth CSV")
+      ->required()
+      ->expected(2, 1000000)
+      ->check(input_file());
+  app.add_option("--report", a.report, "Write the errors (cm) overall, per joint and per frame")
+      ->type_name("FILE")
+      ->check(output_file());
+  app.add_option("--plot", a.plot, "Draw the per-frame error of every input (PNG)")
+      ->type_name("FILE.png")
+      ->check(output_file());
+  app.add_option("--trajectory", a.trajectory, "Draw a joint's x, y, z against the truth (PNG)")
+      ->type_name("JOINT FILE.png")
+      ->type_size(2)
+      ->expected(0, 1);
+  add_verbosity_flag(app, a.verbosity);
+  app.callback([&a] {
+    if (!a.trajectory.empty() && joint_index(a.trajectory[0]) < 0) {
+      throw CLI::ValidationError(
+          "--trajectory",
+          "unknown joint '" + a.trajectory[0] + "' (expected a Kinect v1 name, e.g. HandRight)");
+    }
+    int stdin_inputs = 0;
+    for (const std::string& f : a.files) stdin_inputs += f == "-";
+    if (stdin_inputs > 1) throw CLI::ValidationError("FILES", "at most one input can be - (stdin)");
+    if ((a.report == "-") + (a.plot == "-") > 0 ||
+        (!a.trajectory.empty() && a.trajectory[1] == "-")) {
+      throw CLI::ValidationError("--report, --plot, --trajectory",
+                                 "write to files (stdout holds the table)");
+    }
+  });
+}
+
+}  // namespace morphkit::tools::posture_eval
