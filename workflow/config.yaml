@@ -4,7 +4,8 @@
 
 # Folder of silhouette images (PNG, PGM), white shape on black. A file's stem is CLASS_INSTANCE:
 # the class is everything before the last underscore (Kimia-99: trainimage4_7 is class trainimage4).
-silhouettes: testdata/batch
+# Required for the shape pairs (target all); "" gives no pairs.
+silhouettes: ""
 # Where everything is written: pairs/<SOURCE>__<TARGET>/ per pair, summary.csv, summary.md,
 # quality.png.
 out: out/batch
@@ -29,4 +30,4 @@ size: 256x256       # morph-render --size
 
 # Posture target (rule posture_all): a folder with one subfolder per subject, each holding takes
 # as kinect_<TAKE>.csv + mocap_<TAKE>.csv; the last take (by name) is held out for evaluation.
-subjects: testdata/batch-posture
+subjects: ""

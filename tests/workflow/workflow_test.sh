@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The batch workflow (workflow/Snakefile) on a small generated folder with 2 cores: the summary
 # table must agree with the per-pair reports, a failing pair must be reported without stopping
-# the others, and a re-run after deleting one pair's outputs must recompute only that pair.
+# the others, and a re-run after deleting one pair's outputs must recompute only that pair. Then
+# the posture target on two simulated subjects: a model each, evaluated on the held-out take.
 #   workflow_test.sh BIN_DIR WORK_DIR     (exit 77: skipped, snakemake is not installed)
 set -euo pipefail
 bin=$(cd "$1" && pwd)
@@ -18,10 +19,14 @@ work=$(cd "$work" && pwd)
 python3 "$root/scripts/make-silhouettes.py" --batch "$work/shapes"
 render=false
 [[ -x "$bin/morph-render" ]] && render=true
-run() {
-  snakemake -s "$root/workflow/Snakefile" --directory "$work" --cores 2 --keep-going --quiet \
-    --config silhouettes="$work/shapes" out="$work/out" bin="$bin" render=$render size=128x128 \
-    frames=8 "$@" >"$work/snakemake.log" 2>&1 || { cat "$work/snakemake.log"; exit 1; }
+run() {  # run [TARGET] [--config KEY=VALUE...]
+  local target=()
+  if (($# > 0)) && [[ $1 != -* ]]; then target=("$1"); shift; fi
+  if (($# > 0)) && [[ $1 == --config ]]; then shift; fi  # more KEY=VALUE for the one --config
+  snakemake "${target[@]}" -s "$root/workflow/Snakefile" --directory "$work" --cores 2 \
+    --keep-going --quiet --config silhouettes="$work/shapes" out="$work/out" bin="$bin" \
+    render=$render size=128x128 frames=8 "$@" >"$work/snakemake.log" 2>&1 ||
+    { cat "$work/snakemake.log"; exit 1; }
 }
 run
 python3 - "$work/out" "$render" <<'PY'
@@ -65,3 +70,26 @@ run
 after=$(stamp | grep -v human_1__human_2)
 [[ "$before" == "$after" ]] || { echo "other pairs were recomputed:"; diff <(echo "$before") <(echo "$after"); exit 1; }
 echo "workflow: re-run after deleting one pair recomputed only that pair"
+
+for subject in anna bob; do
+  mkdir -p "$work/subjects/$subject"
+  seed=1
+  for take in 1 2 3; do
+    motion=walk
+    [[ $take == 2 ]] && motion=wave
+    "$bin/posture-sim" --motion $motion --seconds 6 --seed $((seed++ + ${#subject} * 10)) \
+      -k "$work/subjects/$subject/kinect_take$take.csv" -m "$work/subjects/$subject/mocap_take$take.csv"
+  done
+done
+run posture_all --config subjects="$work/subjects"
+python3 - "$work/out/posture" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+md = open(os.path.join(out, "summary.md")).read()
+for subject in ("anna", "bob"):
+    r = json.load(open(os.path.join(out, subject, "eval.json")))
+    corrected, raw = r["inputs"][0]["error_cm"], r["inputs"][1]["error_cm"]
+    assert corrected < raw, (subject, corrected, raw)
+    assert f"| {subject} | take3 | {r['frames']} | {raw:.2f} | {corrected:.2f} |" in md, md
+print("workflow: posture models per subject lower the held-out error; summary agrees")
+PY
