@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "formats/contact_sheet.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/errors.h"
+#include "formats/colour_legend.h"
+
+using namespace morphkit;
+
+TEST_CASE("contact sheet: cells in a grid over the background, captions below", "[sheet]") {
+  const std::vector<RgbaImage> cells(5, RgbaImage(100, 80, {200, 0, 0, 255}));
+  const RgbaImage sheet =
+      make_contact_sheet(cells, {"t = 0", "t = 0.25", "t = 0.5", "t = 0.75", "t = 1"}, 3);
+  const int strip = 14, gap = 4;  // max(14, 80 / 10) and the fixed gap
+  CHECK(sheet.width == 3 * (100 + gap) + gap);
+  CHECK(sheet.height == 2 * (80 + strip) + gap);
+  CHECK(sheet.at(gap + 50, gap + 40) == Rgba8{200, 0, 0, 255});                 // cell 0
+  CHECK(sheet.at(gap + 104 + 50, gap + 94 + 40) == Rgba8{200, 0, 0, 255});      // cell 4
+  CHECK(sheet.at(gap + 208 + 50, gap + 94 + 40) == Rgba8{255, 255, 255, 255});  // no cell 5
+  int ink = 0;  // caption pixels under cell 0
+  for (int y = gap + 80; y < gap + 80 + strip; ++y)
+    for (int x = gap; x < gap + 100; ++x) ink += sheet.at(x, y).r < 128;
+  CHECK(ink > 10);
+  CHECK_THROWS_AS(make_contact_sheet(cells, {"one"}, 3), InvalidInput);
+}
+
+TEST_CASE("colour legend: a bar of the scale in the bottom-left corner", "[sheet]") {
+  RgbaImage img(600, 400, {0, 0, 0, 0});
+  draw_colour_legend(img, ColorScale::diverging, "-90 deg", "90 deg", "rotation");
+  CHECK(img.at(599, 0).a == 0);    // untouched away from the corner
+  bool red = false, blue = false;  // both ends of the diverging scale appear
+  for (int y = 400 - colour_legend_height(600); y < 400; ++y)
+    for (int x = 0; x < 300; ++x) {
+      const Rgba8 c = img.at(x, y);
+      red |= c.r > 240 && c.g < 80 && c.b < 80;
+      blue |= c.b > 240 && c.r < 80 && c.g < 80;
+    }
+  CHECK(red);
+  CHECK(blue);
+}
