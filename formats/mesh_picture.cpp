@@ -29,6 +29,17 @@ const cv::Scalar kBoundary(40, 40, 40);
 const cv::Scalar kSteiner(200, 110, 20);  // blue
 const cv::Scalar kText(30, 30, 30);
 
+// Colour ramp for a value in [0, max]: light yellow, orange, dark red (BGR).
+cv::Scalar ramp(double value, double max) {
+  const double t = std::isfinite(value) ? std::clamp(value / max, 0.0, 1.0) : 1.0;
+  const double stops[3][3] = {{190, 250, 255}, {40, 150, 250}, {30, 20, 140}};
+  const int i = t < 0.5 ? 0 : 1;
+  const double u = t < 0.5 ? 2 * t : 2 * t - 1;
+  return cv::Scalar(stops[i][0] + u * (stops[i + 1][0] - stops[i][0]),
+                    stops[i][1] + u * (stops[i + 1][1] - stops[i][1]),
+                    stops[i][2] + u * (stops[i + 1][2] - stops[i][2]));
+}
+
 // Smallest interior angle of triangle (a, b, c) in degrees; 0 for a degenerate triangle.
 double min_angle_deg(const Points2& V, int a, int b, int c) {
   const Eigen::RowVector2d p[3] = {V.row(a), V.row(b), V.row(c)};
@@ -93,7 +104,8 @@ void draw_panel(cv::Mat& panel, const char* title, const Points2& V, const Compa
       options.y_down);
   const auto in_range = [&](int i) { return i >= 0 && i < V.rows(); };
 
-  double min_angle = 180.0;
+  const bool by_value = !options.triangle_values.empty();
+  double min_angle = 180.0, value_sum = 0.0;
   int thin = 0;
   std::vector<std::pair<int, int>> edges;
   for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
@@ -102,9 +114,11 @@ void draw_panel(cv::Mat& panel, const char* title, const Points2& V, const Compa
     const double angle = min_angle_deg(V, a, b, c);
     min_angle = std::min(min_angle, angle);
     thin += angle <= options.thin_angle_deg;
-    const cv::Scalar colour = angle <= options.thin_angle_deg / 2 ? kThin
-                              : angle <= options.thin_angle_deg   ? kRatherThin
-                                                                  : kFill;
+    if (by_value) value_sum += options.triangle_values[f];
+    const cv::Scalar colour = by_value ? ramp(options.triangle_values[f], options.value_max)
+                              : angle <= options.thin_angle_deg / 2 ? kThin
+                              : angle <= options.thin_angle_deg     ? kRatherThin
+                                                                    : kFill;
     const cv::Point corners[3] = {to_pixel(V, a), to_pixel(V, b), to_pixel(V, c)};
     cv::fillConvexPoly(panel, corners, 3, colour, cv::LINE_AA, kShift);
     for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
@@ -135,12 +149,22 @@ void draw_panel(cv::Mat& panel, const char* title, const Points2& V, const Compa
   }
 
   char caption[256];
-  std::snprintf(caption, sizeof caption,
+  if (by_value) {
+    std::snprintf(caption, sizeof caption,
+                  "%s: %d vertices, %d triangles, min angle %.2f deg; colour: %s 0..%g, mean %.3g",
+                  title, static_cast<int>(V.rows()), static_cast<int>(mesh.triangles.rows()),
+                  mesh.triangles.rows() ? min_angle : 0.0, options.value_label.c_str(),
+                  options.value_max,
+                  mesh.triangles.rows() ? value_sum / static_cast<double>(mesh.triangles.rows())
+                                        : 0.0);
+  } else {
+    std::snprintf(caption, sizeof caption,
                 "%s: %d vertices (%d Steiner), %d triangles, min angle %.2f deg, %d <= %g deg",
                 title, static_cast<int>(V.rows()),
                 static_cast<int>(V.rows()) - mesh.num_input_vertices,
                 static_cast<int>(mesh.triangles.rows()), mesh.triangles.rows() ? min_angle : 0.0,
                 thin, options.thin_angle_deg);
+  }
   draw_caption(panel, caption, margin);
 }
 
@@ -154,6 +178,11 @@ void write_mesh_picture(const std::string& path, const CompatibleMesh& mesh,
   if (!mesh.source.array().isFinite().all() || !mesh.target.array().isFinite().all()) {
     throw InvalidInput("mesh picture: non-finite vertex coordinate");
   }
+  if (!options.triangle_values.empty() &&
+      static_cast<Eigen::Index>(options.triangle_values.size()) != mesh.triangles.rows()) {
+    throw InvalidInput("mesh picture: triangle_values must hold one value per triangle");
+  }
+  if (!(options.value_max > 0.0)) throw InvalidInput("mesh picture: value_max must be > 0");
   const int size = options.panel_size;
   cv::Mat picture(size, 2 * size, CV_8UC3, kBackground);
   cv::Mat left = picture(cv::Rect(0, 0, size, size)),

@@ -10,6 +10,8 @@
 #   -e   evaluate only every EVERY-th Kimia-99 pair (default 1: all 352)
 #   -k   keep the meshes and reports (printed at the end) instead of deleting them
 #   -S   skip scripts/setup.sh and use the tools already built
+# The targets are min(-a, corner limit of the mesh, compatible corner limit of the pair), as in
+# ct-refine(1); the totals also count them with the per-mesh corner limits alone.
 # Prints one row per pair and the totals; exits 1 if any pair fails or a refined mesh is invalid.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,7 +28,7 @@ while getopts "n:a:e:kSh" opt; do
     e) every="$OPTARG" ;;
     k) keep=1 ;;
     S) setup=0 ;;
-    *) sed -n '3,13p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    *) sed -n '3,15p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -119,20 +121,26 @@ for line in open(sys.argv[1]):
 print(f"ct-triangulate | ct-refine --min-angle {target:g}: corpus and Kimia-99 pairs "
       f"(silhouettes resampled to {sys.argv[3]} vertices)")
 print("(min before/after: smallest angle of the source/target mesh in degrees; limit: corner limit "
-      "of each mesh; reached: both meshes at min(target, corner limit))")
+      "of each mesh; reached: both meshes at min(target, corner limit, compat))")
+print("(compat: the pair's compatible corner limit, which caps both targets; see ct-refine(1))")
 print(f"{'pair':<26} {'valid':<5} {'steiner':>11} {'min src':>13} {'min tgt':>13} "
-      f"{'limit src/tgt':>13} {'reached':<7} {'seconds':>7}")
-reached = below10 = 0
+      f"{'limit src/tgt':>13} {'compat':>6} {'reached':<7} {'seconds':>7}")
+reached = below10 = reached_mesh = below10_mesh = 0
 for name, tri, ref in rows:
     lim = (ref["source"]["corner_limit"], ref["target"]["corner_limit"])
+    compat = ref["compatible_corner_limit"]
     got = (ref["source"]["min_angle"], ref["target"]["min_angle"])
     ok = ref["target_met"]
-    low = any(g < min(10.0, l) - 1e-9 for g, l in zip(got, lim))
+    # The limits: each mesh's own corner limit, capped by the pair's compatible corner limit.
+    low = any(g < min(10.0, l, compat) - 1e-9 for g, l in zip(got, lim))
     reached += ok
     below10 += low
+    # The same with the per-mesh corner limits alone (the compatible limit ignored).
+    reached_mesh += all(g >= min(target, l) - 1e-9 for g, l in zip(got, lim))
+    below10_mesh += any(g < min(10.0, l) - 1e-9 for g, l in zip(got, lim))
     print(f"{name:<26} {'yes':<5} {tri['steiner_points']:>4} -> {ref['steiner_points']:>4} "
           f"{tri['source']['min_angle']:>5.1f} -> {got[0]:>4.1f} {tri['target']['min_angle']:>5.1f} -> "
-          f"{got[1]:>4.1f} {lim[0]:>6.1f}/{lim[1]:<6.1f} {'yes' if ok else 'no':<7} "
+          f"{got[1]:>4.1f} {lim[0]:>6.1f}/{lim[1]:<6.1f} {compat:>6.1f} {'yes' if ok else 'no':<7} "
           f"{ref['seconds']:>7.3f}")
 for name, rc, message in failures:
     print(f"{name:<26} {'NO':<5} (exit {rc}) {message}")
@@ -149,9 +157,11 @@ if rows:
         print(f"{label:<7} min angle mean {mean(mins):6.2f}  lowest {min(mins):6.2f}  "
               f"% angles <= 20: {mean(le20):5.1f}  Steiner points mean {mean(steiner):6.1f}")
 print(f"pairs: {n}  valid after refinement: {len(rows)} ({100.0 * len(rows) / max(n, 1):.1f}%)")
-print(f"reached min({target:g}, corner limit) in both meshes: {reached} "
+print(f"reached min({target:g}, corner limit, compatible corner limit) in both meshes: {reached} "
       f"({100.0 * reached / max(n, 1):.1f}%)")
-print(f"below min(10, corner limit) in a mesh: {below10}")
+print(f"below min(10, corner limit, compatible corner limit) in a mesh: {below10}")
+print(f"with the per-mesh corner limits alone: reached {reached_mesh} "
+      f"({100.0 * reached_mesh / max(n, 1):.1f}%), below 10: {below10_mesh}")
 if rows:
     secs = [r[2]["seconds"] for r in rows]
     print(f"refinement seconds: total {sum(secs):.2f}  mean per pair {sum(secs) / len(secs):.3f}  "

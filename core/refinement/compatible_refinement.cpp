@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/refinement/refinement_mesh.h"
@@ -22,6 +23,9 @@ constexpr int kMaxPathSteps = 64;
 // Rounds between two attempts at remap().
 constexpr int kRemapEvery = 20;
 constexpr int kPathSide = -1;
+// A Steiner vertex may be removed again only this many rounds after its insertion (no cycles of
+// insertion and removal).
+constexpr int kTabu = 30;
 
 struct Score {
   bool edges_ok = true;
@@ -60,9 +64,11 @@ class Refiner {
 public:
   Refiner(const CompatibleMesh& input, const CompatibleRefinementOptions& o)
       : options_(o), mesh_(input) {
+    result_.compatible_corner_limit = mesh_.compatible_corner_limit();
     for (int side = 0; side < 2; ++side) {
       result_.corner_limit[side] = mesh_.corner_limit(side);
-      result_.target_angle[side] = std::min(o.min_angle_deg, result_.corner_limit[side]);
+      result_.target_angle[side] = std::min(
+          {o.min_angle_deg, result_.corner_limit[side], result_.compatible_corner_limit});
     }
     for (int side = 0; side < 2; ++side) {
       // Each mesh keeps at least its own input minimum (or its target, if that is lower), which
@@ -81,6 +87,7 @@ public:
     result_.flips += mesh_.flip_all();
     remap();
     int since_best = 0;
+    born_.assign(mesh_.num_vertices(), -kTabu);
     for (;;) {
       const Score s = score();
       if (s > best_score && mesh_.min_angle(0) >= floor_[0] && mesh_.min_angle(1) >= floor_[1]) {
@@ -115,7 +122,14 @@ public:
         const int v = refine_worst();
         if (v >= 0) mesh_.improve_around(v, &result_.flips, &result_.moves);
       }
-      if (result_.iterations % kRemapEvery == 0) remap();
+      born_.resize(mesh_.num_vertices(), result_.iterations);
+      if (result_.iterations % kRemapEvery == 0) {
+        // Local improvement after each insertion leaves the rest of the mesh where it was: a
+        // global pass lets the far vertices follow.
+        result_.moves += mesh_.smooth_all(2);
+        result_.flips += mesh_.flip_all();
+        remap();
+      }
     }
     result_.target_met = best_score.edges_ok && best_score.worst >= 1.0;
     result_.mesh = best.mesh();
@@ -206,6 +220,22 @@ private:
         return tri[k];
       }
     }
+    // So does removing a Steiner vertex of it that crowds its neighbours (a cap's apex, a point
+    // squeezed against an edge).
+    for (int k = 0; k < 3; ++k) {
+      for (const auto& [v, u] : {std::pair{tri[k], tri[(k + 1) % 3]},
+                                 std::pair{tri[(k + 1) % 3], tri[k]}}) {
+        if (v >= static_cast<int>(born_.size()) || result_.iterations - born_[v] < kTabu) continue;
+        const int last = mesh_.num_vertices() - 1;
+        const int w = mesh_.try_collapse(v, u);
+        if (w >= 0) {
+          ++result_.collapses;
+          born_[v] = born_[last];  // the last vertex took index v
+          born_.pop_back();
+          return w;
+        }
+      }
+    }
     int t = worst_t;
     for (int step = 0; step < kMaxPathSteps; ++step) {
       const auto [a, b] = longest_edge(mesh_, kPathSide, t);
@@ -227,6 +257,7 @@ private:
   RefinementMesh mesh_;
   CompatibleRefinementResult result_;
   double floor_[2] = {0.0, 0.0};
+  std::vector<int> born_;  // per vertex, the round that inserted it (0: before the rounds)
   int steiner_budget_ = 0;
 };
 

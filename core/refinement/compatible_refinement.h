@@ -10,7 +10,9 @@ namespace morphkit {
 /// Options of refine_compatible_mesh(); each default is the documented ct-refine default.
 struct CompatibleRefinementOptions {
   /// Target smallest angle in degrees, per mesh capped by that mesh's corner limit (the smallest
-  /// boundary corner angle, which bounds any triangulation's minimum angle). Default 20.
+  /// boundary corner angle, which bounds any triangulation's minimum angle) and by the pair's
+  /// compatible corner limit (RefinementMesh::compatible_corner_limit(), which bounds the smaller
+  /// minimum angle of any compatible pair with these boundaries). Default 20.
   double min_angle_deg = 20.0;
   /// Most Steiner points the refinement may add (on top of those already in the mesh). Default
   /// 5000.
@@ -30,13 +32,16 @@ struct CompatibleRefinementResult {
   CompatibleMesh mesh;        ///< the refined mesh (valid, see the guarantees below)
   std::string stop_reason;    ///< "target met", "no operation improves", "iteration limit",
                               ///< or "Steiner limit"
-  double target_angle[2]{};   ///< per mesh (source, target): min(min_angle_deg, corner limit)
+  double target_angle[2]{};   ///< per mesh (source, target): min(min_angle_deg, corner limit,
+                              ///< compatible corner limit), degrees
   double corner_limit[2]{};   ///< per mesh: smallest boundary corner angle, degrees
+  double compatible_corner_limit = 0.0;  ///< of the pair, degrees (RefinementMesh)
   bool target_met = false;    ///< both meshes reach their target angle (and max_edge holds)
   int flips = 0;              ///< edge flips applied
   int splits = 0;             ///< edge midpoints inserted (interior and boundary)
   int boundary_splits = 0;    ///< of which on boundary edges
-  int insertions = 0;         ///< interior points inserted in a triangle
+  int insertions = 0;         ///< interior points inserted in a triangle (centroids)
+  int collapses = 0;          ///< Steiner vertices removed by edge contraction
   int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
   int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)
   int iterations = 0;         ///< refinement rounds run
@@ -47,10 +52,12 @@ struct CompatibleRefinementResult {
 /// angle over both; smoothing of interior vertices in each mesh (angle-based and area-based);
 /// then rounds that split the longest edge on the longest-edge propagation path of the worst
 /// triangle (relative to its mesh's target; midpoints in both meshes, boundary edges included
-/// unless keep_boundary) or, for a boundary edge under keep_boundary, insert its centroid,
+/// unless keep_boundary) or, for a boundary edge under keep_boundary, insert its centroid, or
+/// remove one of its Steiner vertices by edge contraction when that raises the angles around it,
 /// followed by local flips and smoothing. The best mesh seen (by the worse of the two meshes'
 /// angle-to-target ratios, then their sum) is returned.
-/// Every 20 rounds the mesh further below its target may also be re-placed whole by the mean
+/// Every 20 rounds every vertex is smoothed (two sweeps) and every edge flipped, and the mesh
+/// further below its target may also be re-placed whole by the mean
 /// value coordinates of the other (thesis 3.3.2), kept only if valid and better.
 /// Guarantees: the result passes check_compatible_mesh(); its smallest angle over both meshes is
 /// at least the input's, and each mesh's is at least min(its input minimum, its target); the

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "core/errors.h"
@@ -101,19 +102,37 @@ double RefinementMesh::min_angle(int side) const {
   return m;
 }
 
-double RefinementMesh::corner_limit(int side) const {
-  // The interior angle at a boundary vertex is the sum of its triangle corners (so that where one
-  // triangle fills the corner, the limit equals that triangle's angle bit for bit).
-  double limit = 180.0;
+double RefinementMesh::interior_angle(int side, int v) const {
+  // The sum of the triangle corners at v (so that where one triangle fills the corner, the limit
+  // equals that triangle's angle bit for bit).
+  double interior = 0.0;
   const auto& P = pos_[side];
+  for (const int t : vertex_tris_[v]) {
+    const auto& tri = tris_[t];
+    const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+    interior += corner(P[v], P[tri[(k + 1) % 3]], P[tri[(k + 2) % 3]]);
+  }
+  return interior;
+}
+
+double RefinementMesh::corner_limit(int side) const {
+  double limit = 180.0;
+  for (const int v : boundary_) limit = std::min(limit, interior_angle(side, v));
+  return limit;
+}
+
+double RefinementMesh::compatible_corner_limit() const {
+  double limit = 180.0;
   for (const int v : boundary_) {
-    double interior = 0.0;
-    for (const int t : vertex_tris_[v]) {
-      const auto& tri = tris_[t];
-      const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-      interior += corner(P[v], P[tri[(k + 1) % 3]], P[tri[(k + 2) % 3]]);
+    const double a = interior_angle(0, v), b = interior_angle(1, v);
+    // Every corner is below 180 degrees: k > max(a, b) / 180.
+    const int k_min = static_cast<int>(std::floor(std::max(a, b) / 180.0)) + 1;
+    double best = 0.0;
+    for (int k = k_min; k <= k_min + 64; ++k) {
+      const double x = a / k, y = b / k;
+      best = std::max(best, std::min({x, y, (180.0 - x) / 2.0, (180.0 - y) / 2.0}));
     }
-    limit = std::min(limit, interior);
+    limit = std::min(limit, best);
   }
   return limit;
 }
@@ -147,6 +166,22 @@ void RefinementMesh::replace_triangle(int t, const std::array<int, 3>& tri) {
   }
   tris_[t] = tri;
   for (const int v : tri) vertex_tris_[v].push_back(t);
+}
+
+void RefinementMesh::remove_triangle(int t) {
+  for (const int v : tris_[t]) {
+    auto& list = vertex_tris_[v];
+    list.erase(std::find(list.begin(), list.end(), t));
+  }
+  const int last = num_triangles() - 1;
+  if (t != last) {
+    tris_[t] = tris_[last];
+    for (const int v : tris_[t]) {
+      auto& list = vertex_tris_[v];
+      *std::find(list.begin(), list.end(), last) = t;
+    }
+  }
+  tris_.pop_back();
 }
 
 int RefinementMesh::add_triangle(const std::array<int, 3>& tri) {
@@ -474,6 +509,76 @@ bool RefinementMesh::remap_interior(int from_side) {
   if (!(after > before)) return false;
   pos_[to_side] = std::move(moved);
   return true;
+}
+
+int RefinementMesh::try_collapse(int v, int u) {
+  if (v < num_input_ || on_boundary_[v] || u == v) return -1;
+  const auto [t1, t2] = edge_triangles(v, u);
+  if (t1 < 0 || t2 < 0) return -1;
+  const auto third = [&](int t) {
+    for (const int w : tris_[t])
+      if (w != u && w != v) return w;
+    return -1;
+  };
+  // Link condition: the only common neighbours are the two vertices across the edge.
+  const std::vector<int> nv = neighbours(v), nu = neighbours(u);
+  std::vector<int> common;
+  std::set_intersection(nv.begin(), nv.end(), nu.begin(), nu.end(), std::back_inserter(common));
+  if (common.size() != 2) return -1;
+  const int c = third(t1), d = third(t2);
+  if (!((common[0] == c && common[1] == d) || (common[0] == d && common[1] == c))) return -1;
+
+  double before = 180.0, after = 180.0;
+  for (const auto& P : pos_) {
+    for (const int w : {u, v})
+      for (const int t : vertex_tris_[w]) {
+        const auto& [a, b, e] = tris_[t];
+        before = std::min({before, corner(P[a], P[b], P[e]), corner(P[b], P[e], P[a]),
+                           corner(P[e], P[a], P[b])});
+      }
+    // The triangles around u afterwards: u's own (but t1, t2) and v's with v replaced by u.
+    for (const int w : {u, v})
+      for (const int t : vertex_tris_[w]) {
+        if (t == t1 || t == t2) continue;
+        std::array<int, 3> tri = tris_[t];
+        for (int& x : tri)
+          if (x == v) x = u;
+        const auto& [a, b, e] = tri;
+        if (w == v && !positive(P[a], P[b], P[e])) return -1;
+        after = std::min({after, corner(P[a], P[b], P[e]), corner(P[b], P[e], P[a]),
+                          corner(P[e], P[a], P[b])});
+      }
+  }
+  if (!(after > before + kTie)) return -1;
+
+  const std::vector<int> around = vertex_tris_[v];
+  for (const int t : around) {
+    if (t == t1 || t == t2) continue;
+    std::array<int, 3> tri = tris_[t];
+    for (int& x : tri)
+      if (x == v) x = u;
+    replace_triangle(t, tri);
+  }
+  remove_triangle(std::max(t1, t2));
+  remove_triangle(std::min(t1, t2));
+  // The last vertex moves into slot v.
+  const int last = num_vertices() - 1;
+  int result = u;
+  if (v != last) {
+    for (int side = 0; side < 2; ++side) pos_[side][v] = pos_[side][last];
+    vertex_tris_[v] = vertex_tris_[last];
+    on_boundary_[v] = on_boundary_[last];
+    for (const int t : vertex_tris_[v])
+      for (int& x : tris_[t])
+        if (x == last) x = v;
+    for (int& b : boundary_)
+      if (b == last) b = v;
+    if (u == last) result = v;
+  }
+  for (auto& P : pos_) P.pop_back();
+  vertex_tris_.pop_back();
+  on_boundary_.pop_back();
+  return result;
 }
 
 void RefinementMesh::improve_around(int v, int* flips, int* moves) {

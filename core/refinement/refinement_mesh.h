@@ -37,6 +37,15 @@ public:
   /// Corner limit of one mesh: the smallest interior angle of its boundary polygon. Every
   /// triangulation that keeps the boundary vertices has a minimum angle at most this.
   double corner_limit(int side) const;
+  /// Compatible corner limit: a bound on the smaller of the two meshes' minimum angles for every
+  /// compatible triangulation that keeps the boundary vertices. At a boundary vertex with interior
+  /// angles A (source) and B (target), both meshes have the same number k of triangles there,
+  /// with k * 180 > max(A, B); in a mesh with angle X the smallest triangle corner at the vertex
+  /// is at most X / k, and the triangle with the largest corner (at least X / k) has another
+  /// angle at most (180 - X / k) / 2. So the vertex allows at most
+  /// max over k of min(A / k, B / k, (180 - A / k) / 2, (180 - B / k) / 2), and the limit is the
+  /// smallest of these over the boundary. It is at most min(corner_limit(0), corner_limit(1)).
+  double compatible_corner_limit() const;
 
   /// Flips the interior edge a-b when the quadrilateral around it is strictly convex in both
   /// meshes and the sorted angles of its two triangles over both meshes improve lexicographically
@@ -76,6 +85,13 @@ public:
   /// mesh copies the first's local shapes, and keeps it only if every triangle stays positive and
   /// that mesh's smallest angle rises. @return whether it was kept.
   bool remap_interior(int from_side);
+  /// Removes the interior Steiner vertex v (index >= num_input_vertices, not on the boundary) by
+  /// contracting edge v-u onto u in both meshes, when the result is a valid disk (u and v share
+  /// exactly the two neighbours across the edge), every changed triangle stays positive in both
+  /// meshes, and the smallest angle over both meshes of the triangles around u and v rises.
+  /// The last vertex then takes index v (so indices stay 0..n-1; input vertices keep theirs).
+  /// @return the index of u after the removal, or -1 (mesh unchanged).
+  int try_collapse(int v, int u);
   /// Flips around and smooths the vertices within two rings of `v` (after an insertion).
   void improve_around(int v, int* flips, int* moves);
   /// Neighbours of v (each once, ascending).
@@ -84,7 +100,10 @@ public:
   std::array<int, 2> edge_triangles(int a, int b) const;
 
 private:
+  /// Interior angle of the boundary polygon at boundary vertex v in one mesh, degrees.
+  double interior_angle(int side, int v) const;
   void replace_triangle(int t, const std::array<int, 3>& tri);
+  void remove_triangle(int t);
   int add_triangle(const std::array<int, 3>& tri);
   int add_vertex(const Vec2& s, const Vec2& t);
   bool smooth_side(int side, int v);

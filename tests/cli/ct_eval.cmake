@@ -32,6 +32,11 @@ cli_test(${ce} "pictures"
   ARGS ${R}/comb_star.json -o @OUT@/metrics.json --picture @OUT@/meshes.png
        --histogram @OUT@/e.png --per-triangle
   FILES @OUT@/meshes.png @OUT@/e.png CHECK1 report @OUT@/metrics.json edge_deformation.per_triangle)
+cli_test(${ce} "picture coloured by the edge deformation E"
+  ARGS ${R}/comb_star.json -o @OUT@/metrics.json --picture @OUT@/e_meshes.png --color-by distortion
+  FILES @OUT@/e_meshes.png)
+cli_test(${ce} "usage: unknown --color-by" RC 2
+  ARGS ${R}/comb_star.json --picture @OUT@/x.png --color-by beauty STDERR_REGEX "color-by")
 cli_test(${ce} "deterministic" ARGS ${R}/comb_star.json REPEAT @STDOUT@)
 
 foreach(bad flipped_triangle index_out_of_range mismatched_counts not_a_disk malformed)

@@ -14,7 +14,8 @@ cli_test(${cr} "refines comb vs star"
   CHECK1 mesh @OUT@/mesh.json --input-vertices 12
   CHECK2 report @OUT@/report.json tool=\"ct-refine\" valid=true stop_reason target_met
          source.min_angle target.min_angle source.corner_limit target.corner_limit
-         input.source.min_angle stats.flips stats.splits stats.moves steiner_points seconds)
+         input.source.min_angle stats.flips stats.splits stats.collapses stats.moves steiner_points
+         compatible_corner_limit seconds)
 cli_test(${cr} "mesh from stdin to stdout" STDIN ${R}/l_notched.json ARGS - STDOUT nonempty
   CHECK1 mesh @STDOUT@ --input-vertices 6)
 cli_test(${cr} "--keep-boundary adds no boundary point"

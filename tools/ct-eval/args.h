@@ -20,6 +20,7 @@ struct Args {
   std::string output = "-";  ///< -o: metrics JSON; "-" is stdout
   std::vector<std::string> require;  ///< --require KEY OP VALUE, repeatable
   std::string picture;       ///< --picture: PNG of both meshes by angle quality
+  std::string color_by = "angle";  ///< --color-by: picture colours, "angle" or "distortion" (E)
   std::string histogram;     ///< --histogram: PNG of the E distribution
   bool per_triangle = false; ///< --per-triangle: E of every triangle in the JSON
   MeshEvaluationOptions evaluation;
@@ -48,6 +49,11 @@ inline void add_args(CLI::App& app, Args& a) {
                  "Write a PNG of both meshes, thin triangles highlighted")
       ->type_name("FILE.png")
       ->check(output_file());
+  app.add_option("--color-by", a.color_by,
+                 "Colour the --picture triangles by angle quality or by the edge deformation E")
+      ->type_name("angle|distortion")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"angle", "distortion"}));
   app.add_option("--histogram", a.histogram, "Write a PNG histogram of the edge deformation E")
       ->type_name("FILE.png")
       ->check(output_file());

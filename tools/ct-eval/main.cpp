@@ -47,6 +47,11 @@ int run(const Args& a) {
   if (!a.picture.empty()) {
     MeshPictureOptions picture;
     picture.y_down = !provenance.source_image.empty();
+    if (a.color_by == "distortion") {
+      picture.triangle_values = e.edge_deformation;
+      picture.value_max = a.evaluation.histogram_max;  // the E histogram's range, --e-max
+      picture.value_label = "E";
+    }
     write_mesh_picture(a.picture, mesh, picture);
   }
   if (!a.histogram.empty()) {

@@ -46,12 +46,14 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
   report.set("source.target_angle", r.target_angle[0]);
   report.set("target.corner_limit", r.corner_limit[1]);
   report.set("target.target_angle", r.target_angle[1]);
+  report.set("compatible_corner_limit", r.compatible_corner_limit);
   report.set("target_met", r.target_met);
   report.set("stop_reason", r.stop_reason);
   report.set("stats.flips", r.flips);
   report.set("stats.splits", r.splits);
   report.set("stats.boundary_splits", r.boundary_splits);
   report.set("stats.insertions", r.insertions);
+  report.set("stats.collapses", r.collapses);
   report.set("stats.moves", r.moves);
   report.set("stats.remaps", r.remaps);
   report.set("stats.iterations", r.iterations);
@@ -85,8 +87,9 @@ int run(Args& a) {
            " Steiner points");
   log.detail(std::to_string(r.flips) + " flips, " + std::to_string(r.splits) + " splits (" +
              std::to_string(r.boundary_splits) + " on the boundary), " +
-             std::to_string(r.insertions) + " insertions, " + std::to_string(r.moves) +
-             " moves, " + std::to_string(r.remaps) + " remaps, " + std::to_string(r.iterations) + " rounds, " +
+             std::to_string(r.insertions) + " insertions, " + std::to_string(r.collapses) +
+             " collapses, " + std::to_string(r.moves) + " moves, " + std::to_string(r.remaps) +
+             " remaps, " + std::to_string(r.iterations) + " rounds, " +
              std::to_string(seconds.count()) + " s");
 
   // Everything is computed; stdout (the usual -o) goes last so that a failed file leaves it empty.
@@ -97,9 +100,9 @@ int run(Args& a) {
   }
   if (!a.report.empty()) {
     const Report report = make_report(a, before, r, seconds.count());
-    write_file_atomically(a.report, [&](std::ostream& o) { o << report.to_json(); });
+    write_bytes_atomically(a.report, report.to_json());
   }
-  write_file_atomically(a.output, [&](std::ostream& o) { o << json.str(); });
+  write_bytes_atomically(a.output, json.str());
   return 0;
 }
 

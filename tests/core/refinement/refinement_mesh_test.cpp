@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Property tests of RefinementMesh: each local operation alone (flip, split, insertion, smoothing)
-// keeps random valid compatible meshes valid after every single application, and flips and
-// smoothing never lower the smallest angle.
+// Property tests of RefinementMesh: each local operation alone (flip, split, insertion, smoothing,
+// collapse) keeps random valid compatible meshes valid after every single application, and flips,
+// smoothing and collapses never lower the smallest angle; the compatible corner limit bounds them.
 #include "core/refinement/refinement_mesh.h"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/refinement/compatible_refinement.h"
 #include "core/triangulation/check_compatible_mesh.h"
 #include "refinement_cases.h"
 
@@ -175,6 +176,93 @@ TEST_CASE("refinement_mesh: the corner limit is the smallest boundary corner ang
   CHECK(m.corner_limit(0) == Approx(45.0));
   CHECK(m.corner_limit(1) == Approx(std::atan2(1.0, 2.0) * 180.0 / 3.14159265358979323846));
   CHECK(m.corner_limit(0) == m.min_angle(0));
+}
+
+}  // namespace
+
+namespace {
+
+TEST_CASE("refinement_mesh: the compatible corner limit of one triangle pair") {
+  // One triangle fills every corner (k = 1): the bound at a vertex is
+  // min(A, B, (180 - A) / 2, (180 - B) / 2); the right-isosceles source and the 1:2 target
+  // meet it at the target's 26.57-degree corner.
+  morphkit::CompatibleMesh mesh;
+  mesh.source.resize(3, 2);
+  mesh.source << 0, 0, 1, 0, 0, 1;
+  mesh.target.resize(3, 2);
+  mesh.target << 0, 0, 2, 0, 0, 1;
+  mesh.triangles.resize(1, 3);
+  mesh.triangles << 0, 1, 2;
+  mesh.boundary = {0, 1, 2};
+  mesh.num_input_vertices = 3;
+  RefinementMesh m(mesh);
+  const double expected = std::atan2(1.0, 2.0) * 180.0 / 3.14159265358979323846;
+  CHECK(m.compatible_corner_limit() == Approx(expected));
+}
+
+TEST_CASE("refinement_mesh: no compatible mesh beats its compatible corner limit") {
+  // The limit bounds the smaller minimum angle of *every* compatible pair with these boundaries,
+  // so of the input and of everything refinement makes of it; and it is at most either mesh's
+  // own corner limit.
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    const double limit = m.compatible_corner_limit();
+    INFO(c.name);
+    REQUIRE(limit <= std::min(m.corner_limit(0), m.corner_limit(1)) + 1e-9);
+    REQUIRE(both_min(m) <= limit + 1e-9);
+    morphkit::CompatibleRefinementOptions options;
+    options.max_iterations = 100;
+    const auto r = morphkit::refine_compatible_mesh(c.mesh, options);
+    RefinementMesh refined(r.mesh);
+    REQUIRE(both_min(refined) <= limit + 1e-9);
+    // Boundary splits add 180-degree corners, which never lower the limit below the input's.
+    REQUIRE(refined.compatible_corner_limit() == Approx(limit).margin(1e-9));
+  }
+}
+
+TEST_CASE("refinement_mesh: collapses alone stay valid, keep the input vertices and never "
+          "lower the minimum angle") {
+  int collapses = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int step = 0; step < 8; ++step)
+      m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
+    const CompatibleMesh start = m.mesh();
+    for (int v = m.num_vertices() - 1; v >= start.num_input_vertices; --v) {
+      if (v >= m.num_vertices()) continue;
+      for (const int u : m.neighbours(v)) {
+        const double before = both_min(m);
+        const int n = m.num_vertices(), t = m.num_triangles();
+        const int w = m.try_collapse(v, u);
+        if (w < 0) {
+          REQUIRE(m.num_vertices() == n);
+          continue;
+        }
+        ++collapses;
+        require_valid(m, c.name);
+        REQUIRE(m.num_vertices() == n - 1);
+        REQUIRE(m.num_triangles() == t - 2);
+        REQUIRE(both_min(m) >= before);
+        break;
+      }
+    }
+    const CompatibleMesh end = m.mesh();
+    for (int v = 0; v < start.num_input_vertices; ++v) {
+      REQUIRE(end.source.row(v) == start.source.row(v));
+      REQUIRE(end.target.row(v) == start.target.row(v));
+    }
+  }
+  CHECK(collapses > 0);
+}
+
+TEST_CASE("refinement_mesh: input and boundary vertices are never collapsed") {
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      if (v >= c.mesh.num_input_vertices && !m.is_boundary_vertex(v)) continue;
+      for (const int u : m.neighbours(v)) REQUIRE(m.try_collapse(v, u) == -1);
+    }
+  }
 }
 
 }  // namespace
