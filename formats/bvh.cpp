@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/bvh.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -34,6 +35,17 @@ const std::array<const char*, kJointCount> kCmu = {
     "LeftElbow",  "LeftWrist", "lhand",     "RightShoulder", "RightElbow",
     "RightWrist", "rhand",     "LeftHip",   "LeftKnee",      "LeftAnkle",
     "LeftToe",    "RightHip",  "RightKnee", "RightAnkle",    "RightToe"};
+
+// Resource limits on untrusted files (docs/robustness.md): joints nest at most this deep, and a
+// file holds, and is resampled into, at most this many frames (over 1 h at 120 fps; ~240 MB of
+// skeletons).
+constexpr int kMaxJointDepth = 256;
+constexpr double kMaxFrames = 500000;
+
+bool valid_channel(const std::string& c) {
+  return c.size() == 9 && (c[0] == 'X' || c[0] == 'Y' || c[0] == 'Z') &&
+         (c.compare(1, 8, "position") == 0 || c.compare(1, 8, "rotation") == 0);
+}
 
 class Parser {
 public:
@@ -87,7 +99,10 @@ private:
 
 // One joint block, after its name: OFFSET, CHANNELS, then child joints and end sites.
 void parse_joint(Parser& p, std::vector<BvhJoint>& joints, int parent, const std::string& name,
-                 int& channels) {
+                 int& channels, int depth = 0) {
+  if (depth > kMaxJointDepth) {
+    p.fail("joints nested deeper than " + std::to_string(kMaxJointDepth) + " levels");
+  }
   const int self = static_cast<int>(joints.size());
   joints.push_back(BvhJoint{name, parent, Eigen::Vector3d::Zero(), {}, channels});
   p.expect("{");
@@ -97,15 +112,22 @@ void parse_joint(Parser& p, std::vector<BvhJoint>& joints, int parent, const std
     } else if (w == "CHANNELS") {
       const double n = p.number();
       if (n < 0 || n > 6 || n != std::floor(n)) p.fail("CHANNELS count must be 0 to 6");
+      if (!joints[self].channels.empty()) p.fail("a second CHANNELS line in joint '" + name + "'");
       joints[self].first_channel = channels;
-      for (int c = 0; c < n; ++c) joints[self].channels.push_back(p.word());
+      for (int c = 0; c < n; ++c) {
+        const std::string channel = p.word();
+        if (!valid_channel(channel)) {
+          p.fail("unknown channel '" + channel + "' (expected Xposition ... Zrotation)");
+        }
+        joints[self].channels.push_back(channel);
+      }
       channels += static_cast<int>(n);
     } else if (w == "JOINT") {
       const std::string child = p.word();
-      parse_joint(p, joints, self, child, channels);
+      parse_joint(p, joints, self, child, channels, depth + 1);
     } else if (w == "End") {
       p.expect("Site");
-      parse_joint(p, joints, self, name + "/End", channels);
+      parse_joint(p, joints, self, name + "/End", channels, depth + 1);
     } else {
       p.fail("unexpected '" + w + "' in the hierarchy");
     }
@@ -137,6 +159,11 @@ SkeletonSequence read_bvh_skeletons(const std::string& path, const BvhOptions& o
   p.expect("Time:");
   const double dt = p.number();
   if (frames < 1 || !(dt > 0)) p.fail("needs at least one frame and a positive frame time");
+  if (frames != std::floor(frames)) p.fail("the frame count must be an integer");
+  if (frames > kMaxFrames || (frames - 1) * dt * o.rate + 1 > kMaxFrames) {
+    p.fail("more than " + std::to_string(static_cast<long>(kMaxFrames)) +
+           " frames in the file or after resampling (limit)");
+  }
 
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < joints.size(); ++i) index[joints[i].name] = static_cast<int>(i);
@@ -209,7 +236,7 @@ SkeletonSequence read_bvh_skeletons(const std::string& path, const BvhOptions& o
   SkeletonSequence seq;
   const double duration = (frames - 1) * dt;
   for (int i = 0; i * (1 / o.rate) <= duration + 1e-9; ++i) {
-    const double t = i / o.rate, u = t / dt;
+    const double t = i / o.rate, u = std::min(t / dt, frames - 1);
     const int a = std::min(static_cast<int>(std::floor(u)), static_cast<int>(frames) - 1);
     const int b = std::min(a + 1, static_cast<int>(frames) - 1);
     const double w = u - a;

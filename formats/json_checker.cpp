@@ -20,6 +20,18 @@ std::string got(const nlohmann::json& v) { return std::string(", got ") + v.type
 
 }  // namespace
 
+JsonChecker::Json JsonChecker::parse(std::istream& in, std::size_t limit_bytes) const {
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > limit_bytes) {
+      fail("", "file over the size limit of " + std::to_string(limit_bytes >> 20) + " MiB");
+    }
+  }
+  return parse(text);
+}
+
 JsonChecker::Json JsonChecker::parse(const std::string& text) const {
   // Numbers like 1e400 overflow in strtod, which nlohmann reports (as FormatError below) but which
   // also raises FE_OVERFLOW: keep floating-point traps, if the caller enabled any, off meanwhile.

@@ -5,6 +5,8 @@
 /// failure a FormatError naming the file and the JSON path ("source.vertices[3][1]").
 /// Not for use outside formats/ (nlohmann is a private dependency of morphkit::formats).
 #include <nlohmann/json.hpp>
+#include <cstddef>
+#include <istream>
 #include <string>
 
 #include "core/geometry/polygon.h"
@@ -20,6 +22,10 @@ public:
 
   /// Parses text. @throws FormatError "not valid JSON: ..." with line and column.
   Json parse(const std::string& text) const;
+  /// Reads the whole stream and parses it, refusing more than `limit_bytes` before holding them
+  /// all (the JSON tree of a file takes several times its size, so the limit bounds memory too).
+  /// @throws FormatError "file over the size limit of N MiB", or as parse(text).
+  Json parse(std::istream& in, std::size_t limit_bytes) const;
 
   /// @throws FormatError "<path>: <problem>" (or just the problem when path is empty).
   [[noreturn]] void fail(const std::string& path, const std::string& problem) const;

@@ -99,9 +99,8 @@ void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
 
 CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& name,
                                          MeshProvenance* provenance) {
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const JsonChecker check(name);
-  const Json root = check.parse(text);
+  const Json root = check.parse(in, kMaxCompatibleMeshJsonBytes);
   check.object(root, "");
   const std::string type = check.string(check.member(root, "", "type"), "type");
   if (type != "compatible_mesh") {

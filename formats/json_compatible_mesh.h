@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <cstddef>
 #include <istream>
 #include <ostream>
 #include <string>
@@ -27,12 +28,16 @@ struct MeshProvenance {
 void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
                                 const MeshProvenance& provenance = {});
 
+/// Size limit of a compatible-mesh file (docs/robustness.md); bounds the memory of the JSON tree.
+constexpr std::size_t kMaxCompatibleMeshJsonBytes = std::size_t{128} << 20;
+
 /// Reads a compatible-mesh JSON. Checks types, version, counts and index ranges (not geometry:
 /// use check_compatible_mesh()).
 /// @param name  file name used in error messages.
 /// @throws FormatError with the JSON path of the problem ("triangles[5][2]: integer 12 out of range
 ///   [0, 11]"), e.g. wrong "type", "version" other than 1, missing field, wrong type, target and
-///   source vertex counts differing, num_input_vertices outside [3, #V], boundary shorter than 3.
+///   source vertex counts differing, num_input_vertices outside [3, #V], boundary shorter than 3,
+///   or a file over kMaxCompatibleMeshJsonBytes.
 CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& name,
                                          MeshProvenance* provenance = nullptr);
 

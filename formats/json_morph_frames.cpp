@@ -110,9 +110,8 @@ void write_morph_frames_json(std::ostream& out, const MorphFrames& m) {
 }
 
 MorphFrames read_morph_frames_json(std::istream& in, const std::string& name) {
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const JsonChecker check(name);
-  const Json root = check.parse(text);
+  const Json root = check.parse(in, kMaxMorphFramesJsonBytes);
   check.object(root, "");
   const std::string type = check.string(check.member(root, "", "type"), "type");
   if (type != "morph_frames") {

@@ -4,6 +4,7 @@
 /// The morph-frames JSON (docs/formats.md, "type": "morph_frames"): output of arap-interp, input
 /// of morph-render.
 #include <Eigen/Core>
+#include <cstddef>
 #include <istream>
 #include <ostream>
 #include <string>
@@ -34,6 +35,9 @@ struct MorphFrames {
 /// @throws InvalidInput for mismatched counts, a non-finite number, an index out of range or a
 ///   frame time outside [0, 1] (a file the reader would refuse is never written).
 void write_morph_frames_json(std::ostream& out, const MorphFrames& morph);
+
+/// Size limit of a morph-frames file (docs/robustness.md); bounds the memory of the JSON tree.
+constexpr std::size_t kMaxMorphFramesJsonBytes = std::size_t{256} << 20;
 
 /// Reads a morph-frames JSON, checking types, version, counts, index ranges and times.
 /// @param name  file name used in error messages.

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <string>
 
 #include "core/errors.h"
 #include "formats/format_number.h"
@@ -11,12 +12,16 @@
 namespace morphkit {
 
 Points2 read_polygon_json(std::istream& in, const std::string& name) {
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const JsonChecker check(name);
-  const JsonChecker::Json root = check.parse(text);
+  const JsonChecker::Json root = check.parse(in, kMaxPolygonJsonBytes);
   check.object(root, "");
   check.version(root, false);
-  return check.points(check.member(root, "", "polygon"), "polygon");
+  const JsonChecker::Json& polygon = check.member(root, "", "polygon");
+  if (polygon.is_array() && polygon.size() > kMaxPolygonVertices) {
+    check.fail("polygon", std::to_string(polygon.size()) + " vertices, over the limit of " +
+                              std::to_string(kMaxPolygonVertices));
+  }
+  return check.points(polygon, "polygon");
 }
 
 void write_polygon_json(std::ostream& out, const Points2& P) {

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <filesystem>
 #include <sstream>
+#include <string>
 
 #include "formats/format_error.h"
 #include "formats/json_polygon.h"
@@ -26,11 +29,22 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+// Refuses a regular file over `limit` bytes before reading it into memory.
+void check_file_size(const std::string& path, std::uintmax_t limit) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > limit) {
+    throw FormatError(path, "file of " + std::to_string(size >> 20) + " MiB is over the limit of " +
+                                std::to_string(limit >> 20) + " MiB");
+  }
+}
+
 }  // namespace
 
 PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& options) {
   const std::string ext = lowercase_extension(path);
   if (path == "-" || ext == ".json") {
+    if (path != "-") check_file_size(path, kMaxPolygonJsonBytes);
     std::istringstream text(read_text_file(path));
     PolygonInput input;
     input.polygon = read_polygon_json(text, path == "-" ? "<stdin>" : path);
@@ -39,6 +53,7 @@ PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& opti
   }
   if (std::find(std::begin(kImageExtensions), std::end(kImageExtensions), ext) !=
       std::end(kImageExtensions)) {
+    check_file_size(path, kMaxImageFileBytes);
     return read_silhouette(path, options);
   }
   throw FormatError(path, (ext.empty() ? "no file extension" : "unknown file type '" + ext + "'") +

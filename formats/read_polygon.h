@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include "core/geometry/polygon.h"
@@ -25,12 +26,16 @@ struct PolygonInput {
   int image_height = 0;  ///< for images: height in pixels
 };
 
+/// Largest image file read_polygon() reads (the decoded size has its own limits, see
+/// formats/silhouette.h; JSON files are limited by kMaxPolygonJsonBytes).
+constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{256} << 20;
+
 /// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...]}`, see docs/formats.md) or from a
 /// silhouette image (.png, .gif, .pgm, .bmp...): the largest outer contour of the thresholded mask.
 /// The format is chosen by extension; "-" reads JSON from stdin.
 /// @throws FormatError naming the file and the problem (missing, not JSON, wrong field types,
-///   empty image, no shape in the image, ...). Geometric validity is NOT checked here
-///   (see validate_polygon()).
+///   empty image, no shape in the image, a file over the size limits, ...). Geometric validity is
+///   NOT checked here (see validate_polygon()).
 PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& options = {});
 
 }  // namespace morphkit

@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/silhouette.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -151,12 +158,129 @@ const Contour& largest_contour(const std::vector<Contour>& contours) {
   return contours[best];
 }
 
+unsigned long long big_endian(const std::string& b, std::size_t at, int n) {
+  unsigned long long v = 0;
+  for (int i = 0; i < n; ++i) v = v << 8 | static_cast<unsigned char>(b[at + i]);
+  return v;
+}
+
+unsigned long long little_endian(const std::string& b, std::size_t at, int n) {
+  unsigned long long v = 0;
+  for (int i = n - 1; i >= 0; --i) v = v << 8 | static_cast<unsigned char>(b[at + i]);
+  return v;
+}
+
+// Width and height from the header of a PNG, GIF, BMP, PNM or JPEG file without decoding it, so
+// that a decompression bomb (a small file declaring a huge image) is refused before any pixel
+// buffer is allocated. {0, 0} when the header is not one of these or too short (the decoder then
+// reports it, and the size is checked after decoding).
+std::pair<unsigned long long, unsigned long long> header_size(const std::string& b) {
+  const std::size_t n = b.size();
+  if (n >= 24 && b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {
+    return {big_endian(b, 16, 4), big_endian(b, 20, 4)};
+  }
+  if (n >= 10 && b.compare(0, 4, "GIF8") == 0)
+    return {little_endian(b, 6, 2), little_endian(b, 8, 2)};
+  if (n >= 26 && b.compare(0, 2, "BM") == 0) {
+    // Signed 32-bit fields; a negative height means rows stored top-down.
+    const long long w = static_cast<std::int32_t>(little_endian(b, 18, 4));
+    const long long h = static_cast<std::int32_t>(little_endian(b, 22, 4));
+    return {static_cast<unsigned long long>(std::llabs(w)),
+            static_cast<unsigned long long>(std::llabs(h))};
+  }
+  if (n >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6') {
+    unsigned long long v[2] = {0, 0};
+    std::size_t i = 2;
+    for (unsigned long long& x : v) {
+      for (;;) {  // whitespace and # comments
+        while (i < n && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+        if (i < n && b[i] == '#') {
+          while (i < n && b[i] != '\n') ++i;
+        } else {
+          break;
+        }
+      }
+      if (i >= n || !std::isdigit(static_cast<unsigned char>(b[i]))) return {0, 0};
+      for (; i < n && std::isdigit(static_cast<unsigned char>(b[i])) && x < (1ULL << 40); ++i) {
+        x = x * 10 + static_cast<unsigned>(b[i] - '0');
+      }
+    }
+    return {v[0], v[1]};
+  }
+  if (n >= 4 && static_cast<unsigned char>(b[0]) == 0xFF &&
+      static_cast<unsigned char>(b[1]) == 0xD8) {
+    for (std::size_t i = 2; i + 9 <= n;) {  // markers up to the first start-of-frame
+      if (static_cast<unsigned char>(b[i]) != 0xFF) return {0, 0};
+      const unsigned m = static_cast<unsigned char>(b[i + 1]);
+      if (m == 0xFF) {
+        ++i;
+        continue;
+      }
+      if (m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC) {
+        return {big_endian(b, i + 7, 2), big_endian(b, i + 5, 2)};
+      }
+      i += 2 + big_endian(b, i + 2, 2);
+    }
+  }
+  return {0, 0};
+}
+
+void check_image_size(unsigned long long width, unsigned long long height,
+                      const std::string& path) {
+  if (width > kMaxImageSide || height > kMaxImageSide ||
+      width * height > static_cast<unsigned long long>(kMaxImagePixels)) {
+    throw FormatError(path, "image of " + std::to_string(width) + " by " + std::to_string(height) +
+                                " pixels is over the limit (" + std::to_string(kMaxImageSide) +
+                                " pixels a side, " + std::to_string(kMaxImagePixels) + " in all)");
+  }
+}
+
+// libpng and OpenCV print their own diagnostics on stderr while decoding a corrupt file; the tools
+// promise exactly one error line, so stderr points at /dev/null for the duration of the decode
+// (the failure itself is reported by the FormatError below). Inputs are decoded before any
+// worker thread starts, so nothing else is silenced.
+class QuietStderr {
+public:
+  QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    if (saved_ < 0) return;
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+  int saved_;
+};
+
 GreyImage decode_image(const std::string& bytes, const std::string& path) {
-  if (bytes.compare(0, 4, "GIF8") == 0) return decode_gif(bytes, path);
+  const auto [declared_width, declared_height] = header_size(bytes);
+  check_image_size(declared_width, declared_height, path);
+  if (bytes.compare(0, 4, "GIF8") == 0) {
+    GreyImage gif = decode_gif(bytes, path);
+    check_image_size(gif.width, gif.height, path);
+    return gif;
+  }
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw FormatError(path, "image file over 2 GB");
+  }
   const cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8UC1,
                         const_cast<char*>(bytes.data()));
-  const cv::Mat grey = bytes.empty() ? cv::Mat() : cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
+  cv::Mat grey;
+  try {
+    const QuietStderr quiet;
+    if (!bytes.empty()) grey = cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    // OpenCV refuses some corrupt or oversized files by throwing rather than returning empty.
+    throw FormatError(path, "cannot decode image (" + e.err + ")");
+  }
   if (grey.empty()) throw FormatError(path, "cannot decode image");
+  check_image_size(grey.cols, grey.rows, path);
   GreyImage image;
   image.width = grey.cols;
   image.height = grey.rows;

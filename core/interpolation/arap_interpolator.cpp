@@ -218,7 +218,8 @@ Points2 ArapInterpolator::evaluate(double t) const {
 }
 
 void ArapInterpolator::evaluate(double t, Points2& out) const {
-  if (!(t >= 0.0 && t <= 1.0)) {
+  // isnan first: an ordered comparison with NaN raises FE_INVALID, a SIGFPE under FP traps.
+  if (std::isnan(t) || t < 0.0 || t > 1.0) {
     throw InvalidInput("time " + std::to_string(t) + " outside [0, 1]");
   }
   const Impl& m = *impl_;

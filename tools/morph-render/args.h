@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/render/morph_renderer.h"
+#include "core/warp/warp_morph.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
 #include "tools/common/verbosity_flag.h"
@@ -40,6 +41,11 @@ struct Args {
   int threads = 2;           ///< -j, --threads
   int png_level = 1;         ///< --png-level: zlib level 0..9
   int verbosity = 0;
+  std::string warp;      ///< --warp beier-neely|mls-affine|mls-similar|mls-rigid; "" = mesh
+  std::string lines;     ///< --lines: segment pairs JSON (beier-neely)
+  std::string points;    ///< --points: control point pairs JSON (mls-*)
+  int warp_frames = 30;  ///< --frames N (with --warp): t = i / (N - 1)
+  WarpMorphOptions warp_options;  ///< --line-a/-b/-p, --mls-alpha, --grid-step
 };
 
 /// "WxH" -> {W, H}, each 1..16384.
@@ -149,7 +155,60 @@ inline void add_args(CLI::App& app, Args& a) {
       ->capture_default_str()
       ->check(CLI::Range(0, 9));
   add_verbosity_flag(app, a.verbosity);
-  app.callback([&a] {
+  app.add_option("--warp", a.warp, "Image-space morph without a mesh: line segments or MLS")
+      ->check(CLI::IsMember({"beier-neely", "mls-affine", "mls-similar", "mls-rigid"}))
+      ->type_name("METHOD");
+  app.add_option("--lines", a.lines, "Segment pairs of --warp beier-neely (JSON)")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--points", a.points, "Control point pairs of --warp mls-* (JSON)")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--frames", a.warp_frames, "Frames of --warp, t = 0 .. 1 evenly")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--line-a", a.warp_options.lines.a, "Beier-Neely a (pixels, > 0)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1e6));
+  app.add_option("--line-b", a.warp_options.lines.b, "Beier-Neely b (distance fall-off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 16.0));
+  app.add_option("--line-p", a.warp_options.lines.p, "Beier-Neely p (weight of long lines)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 4.0));
+  app.add_option("--mls-alpha", a.warp_options.mls.alpha, "MLS weight exponent alpha")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 8.0));
+  app.add_option("--grid-step", a.warp_options.grid_step,
+                 "Warp evaluated every N pixels, bilinear between (1 = every pixel)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.callback([&a, &app] {
+    if (!a.warp.empty()) {
+      const bool lines = a.warp == "beier-neely";
+      if (app.count("FRAMES")) throw CLI::ValidationError("FRAMES", "not with --warp");
+      if (a.source_image.empty() || a.target_image.empty()) {
+        throw CLI::ValidationError("--warp", "needs --source-image and --target-image");
+      }
+      if (lines ? a.lines.empty() : a.points.empty()) {
+        throw CLI::ValidationError("--warp", std::string("--warp ") + a.warp + " needs " +
+                                                 (lines ? "--lines" : "--points"));
+      }
+      if (!(lines ? a.points : a.lines).empty()) {
+        throw CLI::ValidationError(lines ? "--points" : "--lines", "not with --warp " + a.warp);
+      }
+      if (!a.view.empty() || !a.color_by.empty() || !a.image_frame.empty() || a.render.wireframe) {
+        throw CLI::ValidationError("--warp",
+                                   "not with --view, --color-by, --image-frame or --wireframe");
+      }
+      a.warp_options.method = lines ? WarpMethod::beier_neely : WarpMethod::mls;
+      a.warp_options.mls.variant = a.warp == "mls-affine"    ? MlsVariant::affine
+                                   : a.warp == "mls-similar" ? MlsVariant::similarity
+                                                             : MlsVariant::rigid;
+    } else if (!a.lines.empty() || !a.points.empty() || app.count("--frames")) {
+      throw CLI::ValidationError("--lines, --points, --frames", "only with --warp");
+    }
     if (a.output.empty() && a.sheet.empty() && a.video.empty()) {
       throw CLI::ValidationError("-o, --sheet, --video", "give at least one output");
     }

@@ -15,6 +15,7 @@
 #include "tools/common/progress_bar.h"
 #include "tools/common/run_tool.h"
 #include "tools/morph-render/render_setup.h"
+#include "tools/morph-render/warp_run.h"
 
 namespace morphkit::tools::morph_render {
 namespace {
@@ -47,6 +48,7 @@ RgbaImage contact_sheet(const Args& a, const Setup& s, const MorphFrames& m) {
 
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
+  if (!a.warp.empty()) return run_warp(a, log);
   const std::string name = a.frames == "-" ? "<stdin>" : a.frames;
   std::istringstream text(read_text_file(a.frames));
   const MorphFrames m = read_morph_frames_json(text, name);
