@@ -29,22 +29,6 @@ bool affine_map(const double s[3][2], const double q[3][2], double m[6]) {
   return true;
 }
 
-// Bilinear sample of a premultiplied texture at (u, v) (pixel centres at integers), clamped.
-template <class Texture>
-inline __attribute__((always_inline)) void bilinear(const Texture& tex, float u, float v,
-                                                    float out[4]) {
-  u = std::min(std::max(u, 0.0f), tex.max_u), v = std::min(std::max(v, 0.0f), tex.max_v);
-  const int x0 = std::min(static_cast<int>(u), tex.last_x);
-  const int y0 = std::min(static_cast<int>(v), tex.last_y);
-  const float fx = u - static_cast<float>(x0), fy = v - static_cast<float>(y0);
-  const std::uint8_t* p = &tex.texels[4 * (static_cast<std::size_t>(y0) * tex.width + x0)];
-  const std::uint8_t* below = p + tex.step_y;
-  const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-  for (int q = 0; q < 4; ++q) {
-    out[q] = w00 * p[q] + w10 * p[q + tex.step_x] + w01 * below[q] + w11 * below[q + tex.step_x];
-  }
-}
-
 void blend_over(std::uint8_t* p, Rgba8 c, double coverage) {
   const double a = coverage * c.a / 255.0, under = p[3] / 255.0 * (1 - a);
   const double alpha = a + under;
@@ -81,24 +65,7 @@ void draw_segment(RgbaImage& img, const double a[2], const double b[2], double w
 }  // namespace
 
 MorphRenderer::Texture MorphRenderer::premultiply(const RgbaImage& image, double sx, double sy) {
-  if (image.width < 1 || image.height < 1 ||
-      image.pixels.size() != 4 * static_cast<std::size_t>(image.width) * image.height) {
-    throw InvalidInput("texture image is empty or its size does not match its pixels");
-  }
-  Texture t;
-  t.width = image.width, t.height = image.height, t.scale_x = sx, t.scale_y = sy;
-  t.max_u = static_cast<float>(t.width - 1), t.max_v = static_cast<float>(t.height - 1);
-  t.last_x = std::max(0, t.width - 2), t.last_y = std::max(0, t.height - 2);
-  t.step_x = t.width > 1 ? 4 : 0, t.step_y = t.height > 1 ? 4 * t.width : 0;
-  t.texels.resize(image.pixels.size());
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    const unsigned a = image.pixels[i + 3];
-    for (int q = 0; q < 3; ++q) {
-      t.texels[i + q] = static_cast<std::uint8_t>((image.pixels[i + q] * a + 127) / 255);
-    }
-    t.texels[i + 3] = static_cast<std::uint8_t>(a);
-  }
-  return t;
+  return Texture{premultiplied_texture(image, "texture"), sx, sy};
 }
 
 void MorphRenderer::check_cover(const Texture& tex, const Points2& mesh, const char* which) const {
@@ -223,11 +190,11 @@ void MorphRenderer::render(const Points2& frame, double t, const Eigen::VectorXd
       const double X = c + 0.5, Y = r + 0.5;
       float a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
       if (use_src) {
-        bilinear(*src, static_cast<float>(ms[0] + ms[1] * X + ms[2] * Y),
+        sample_bilinear(*src, static_cast<float>(ms[0] + ms[1] * X + ms[2] * Y),
                  static_cast<float>(ms[3] + ms[4] * X + ms[5] * Y), a);
       }
       if (use_tgt) {
-        bilinear(*tgt, static_cast<float>(mt[0] + mt[1] * X + mt[2] * Y),
+        sample_bilinear(*tgt, static_cast<float>(mt[0] + mt[1] * X + mt[2] * Y),
                  static_cast<float>(mt[3] + mt[4] * X + mt[5] * Y), b);
       }
       if (!use_tgt)

@@ -9,6 +9,7 @@
 #include "core/geometry/polygon.h"
 #include "core/render/colormap.h"
 #include "core/render/coverage_canvas.h"
+#include "core/render/premultiplied_texture.h"
 #include "core/render/rgba_image.h"
 #include "core/render/triangle_values.h"
 #include "core/render/view_box.h"
@@ -77,13 +78,8 @@ public:
   const RenderOptions& options() const { return options_; }
 
 private:
-  struct Texture {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> texels;  // premultiplied RGBA, rounded
-    double scale_x = 1, scale_y = 1;
-    float max_u = 0, max_v = 0;  // width - 1, height - 1: the clamp of sample positions
-    int last_x = 0, last_y = 0;  // the largest top-left corner of a 2 x 2 texel block
-    int step_x = 0, step_y = 0;  // bytes to the right and lower neighbour (0 at size 1)
+  struct Texture : PremultipliedTexture {
+    double scale_x = 1, scale_y = 1;  // image pixels per mesh unit
   };
   static Texture premultiply(const RgbaImage& image, double sx, double sy);
   void check_cover(const Texture& tex, const Points2& mesh, const char* which) const;

@@ -51,44 +51,12 @@ void map_pixels(const PointMap& f, int width, int height, double sx, double sy, 
   }
 }
 
-template <class Texture>
-void sample(const Texture& tex, float u, float v, float rgba[4]) {
-  u = std::clamp(u, 0.0f, static_cast<float>(tex.width - 1));
-  v = std::clamp(v, 0.0f, static_cast<float>(tex.height - 1));
-  const int x0 = std::min(static_cast<int>(u), std::max(0, tex.width - 2));
-  const int y0 = std::min(static_cast<int>(v), std::max(0, tex.height - 2));
-  const int dx = tex.width > 1 ? 4 : 0, dy = tex.height > 1 ? 4 * tex.width : 0;
-  const float fx = u - x0, fy = v - y0;
-  const float* p = &tex.texels[4 * (static_cast<std::size_t>(y0) * tex.width + x0)];
-  for (int q = 0; q < 4; ++q) {
-    rgba[q] = (1 - fy) * ((1 - fx) * p[q] + fx * p[q + dx]) +
-              fy * ((1 - fx) * p[q + dy] + fx * p[q + dy + dx]);
-  }
-}
-
 }  // namespace
-
-WarpMorph::Texture WarpMorph::premultiply(const RgbaImage& image, const char* which) {
-  if (image.width < 1 || image.height < 1 ||
-      image.pixels.size() != 4 * static_cast<std::size_t>(image.width) * image.height) {
-    throw InvalidInput(std::string(which) +
-                       " image is empty or its size does not match its pixels");
-  }
-  Texture t;
-  t.width = image.width, t.height = image.height;
-  t.texels.resize(image.pixels.size());
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    const float a = image.pixels[i + 3];
-    for (int q = 0; q < 3; ++q) t.texels[i + q] = image.pixels[i + q] * a / 255.0f;
-    t.texels[i + 3] = a;
-  }
-  return t;
-}
 
 WarpMorph::WarpMorph(const RgbaImage& source, const RgbaImage& target, Points2 source_controls,
                      Points2 target_controls, WarpMorphOptions options)
-    : source_(premultiply(source, "source")),
-      target_(premultiply(target, "target")),
+    : source_(premultiplied_texture(source, "source")),
+      target_(premultiplied_texture(target, "target")),
       source_controls_(std::move(source_controls)),
       target_controls_(std::move(target_controls)),
       options_(options) {
@@ -150,8 +118,8 @@ void WarpMorph::render(double t, int width, int height, RgbaImage& out) const {
   const Rgba8 bg = options_.background;
   for (std::size_t i = 0, n = static_cast<std::size_t>(width) * height; i < n; ++i) {
     float a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0}, c[4];
-    if (use_source) sample(source_, to_source[2 * i], to_source[2 * i + 1], a);
-    if (use_target) sample(target_, to_target[2 * i], to_target[2 * i + 1], b);
+    if (use_source) sample_bilinear(source_, to_source[2 * i], to_source[2 * i + 1], a);
+    if (use_target) sample_bilinear(target_, to_target[2 * i], to_target[2 * i + 1], b);
     for (int q = 0; q < 4; ++q)
       c[q] = !use_target ? a[q] : !use_source ? b[q] : (1 - tw) * a[q] + tw * b[q];
     std::uint8_t* p = &out.pixels[4 * i];

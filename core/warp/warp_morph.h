@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/geometry/polygon.h"
+#include "core/render/premultiplied_texture.h"
 #include "core/render/rgba_image.h"
 #include "core/warp/line_segment_warp.h"
 #include "core/warp/mls_warp.h"
@@ -56,13 +57,7 @@ public:
   int source_height() const { return source_.height; }
 
 private:
-  struct Texture {
-    int width = 0, height = 0;
-    std::vector<float> texels;  // premultiplied RGBA
-  };
-  static Texture premultiply(const RgbaImage& image, const char* which);
-
-  Texture source_, target_;
+  PremultipliedTexture source_, target_;
   Points2 source_controls_, target_controls_;
   WarpMorphOptions options_;
 };
