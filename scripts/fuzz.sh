@@ -12,22 +12,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 seconds="${1:-60}"
 build="${MORPHKIT_FUZZ_BUILD_DIR:-build-fuzz}"
 
-apt_install() {  # apt_install WHY PACKAGE...: as in scripts/setup.sh
-  local why=$1
-  shift
-  echo "fuzz: installing $* ($why)"
-  local sudo=()
-  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
-  "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-    --no-install-recommends "$@" >/dev/null
-}
-missing=()
-for p in clang-14 libfuzzer-14-dev; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
-done
-if ((${#missing[@]} > 0)); then apt_install "for the fuzz targets" "${missing[@]}"; fi
+source scripts/apt-packages.sh
+install_missing "for the fuzz targets" clang-14 libfuzzer-14-dev
 
 mkdir -p "$build"
 log="$build/fuzz-build.log"

@@ -11,24 +11,8 @@ packages=(cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev nlohma
   libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev
   libopencv-imgcodecs-dev libbenchmark-dev liblbfgspp-dev)
 
-missing=()
-for p in "${packages[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
-done
-
-apt_install() {  # apt_install WHY PACKAGE...: one apt-get update, then the packages
-  local why=$1
-  shift
-  echo "setup: installing $* ($why)"
-  local sudo=()
-  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
-  "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-    --no-install-recommends "$@" >/dev/null
-}
-
-if ((${#missing[@]} > 0)); then apt_install "build and test dependencies" "${missing[@]}"; fi
+source scripts/apt-packages.sh
+install_missing "build and test dependencies" "${packages[@]}"
 # Snakemake drives the batch workflow (workflow/Snakefile, scripts/batch.sh) and its CI test.
 if ! command -v snakemake >/dev/null 2>&1; then apt_install "for the batch workflow" snakemake; fi
 # The Khronos glTF-Validator (npm) checks arap-interp's glTF output in the CLI tests.
