@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // WarpMorph: 512 x 512 frames of two 512 x 512 textures, without PNG encoding, on one thread.
 // items_per_second = frames/s. MLS (rigid, similarity, affine) with 20 control points moved by
-// up to 40 pixels, on the default grid (every 8 pixels) and exactly at every pixel (grid 1);
-// Beier-Neely with 10 segment pairs. The issue asks MLS with 20 points at 512 x 512 for at least
-// 10 frames/s.
+// up to 40 pixels, on the default grid (every 8 pixels), every 4 pixels and at every pixel
+// (grid 1), with the per-node MLS coefficients precomputed once per morph ("precomputed") and
+// recomputed every frame ("per frame"; WarpMorphOptions::precompute = false). At grid 1 the
+// coefficients exceed the 64 MiB budget and are recomputed either way. Beier-Neely with 10
+// segment pairs. The issue asks MLS with 20 points at 512 x 512 for at least 10 frames/s.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "core/warp/warp_morph.h"
 
@@ -38,11 +41,14 @@ void moved_controls(int rows, Points2& S, Points2& T) {
   }
 }
 
-void run(benchmark::State& state, const WarpMorphOptions& o, int rows) {
+void run(benchmark::State& state, const WarpMorphOptions& o, int rows, std::string label) {
   static const RgbaImage a = texture(1), b = texture(2);
   Points2 S, T;
   moved_controls(rows, S, T);
   const WarpMorph morph(a, b, S, T, o);
+  if (o.method == WarpMethod::mls)
+    label += morph.mls_precomputed() ? ", precomputed" : ", per frame";
+  state.SetLabel(label);
   RgbaImage out;
   int i = 0;
   for (auto _ : state) {
@@ -57,28 +63,31 @@ void BM_WarpMls512(benchmark::State& state) {
   o.method = WarpMethod::mls;
   o.mls.variant = static_cast<MlsVariant>(state.range(0));
   o.grid_step = static_cast<int>(state.range(1));
-  state.SetLabel(std::string(state.range(0) == 0   ? "affine"
-                             : state.range(0) == 1 ? "similarity"
-                                                   : "rigid") +
-                 ", 20 points, grid " + std::to_string(o.grid_step));
-  run(state, o, 20);
+  o.precompute = state.range(2) != 0;
+  run(state, o, 20,
+      std::string(state.range(0) == 0   ? "affine"
+                  : state.range(0) == 1 ? "similarity"
+                                        : "rigid") +
+          ", 20 points, grid " + std::to_string(o.grid_step));
 }
 
 void BM_WarpBeierNeely512(benchmark::State& state) {
   WarpMorphOptions o;
   o.method = WarpMethod::beier_neely;
   o.grid_step = static_cast<int>(state.range(0));
-  state.SetLabel("10 segments, grid " + std::to_string(o.grid_step));
-  run(state, o, 20);
+  run(state, o, 20, "10 segments, grid " + std::to_string(o.grid_step));
 }
 
 }  // namespace
 
 BENCHMARK(BM_WarpMls512)
-    ->Args({2, 8})
-    ->Args({1, 8})
-    ->Args({0, 8})
-    ->Args({2, 1})
+    ->Args({2, 8, 1})
+    ->Args({2, 8, 0})
+    ->Args({2, 4, 1})
+    ->Args({2, 4, 0})
+    ->Args({1, 8, 1})
+    ->Args({0, 8, 1})
+    ->Args({2, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_WarpBeierNeely512)->Arg(8)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();

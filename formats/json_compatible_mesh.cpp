@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "formats/format_number.h"
 #include "formats/json_checker.h"
+#include "formats/json_triangle_layers.h"
 
 namespace morphkit {
 namespace {
@@ -38,6 +39,11 @@ void check_writable(const CompatibleMesh& mesh) {
   }
   for (int b : mesh.boundary) {
     if (!in_range(b)) fail("boundary vertex index out of range");
+  }
+  try {
+    check_triangle_layers(mesh.layers, static_cast<long>(mesh.triangles.rows()));
+  } catch (const InvalidInput& e) {
+    fail(e.what());
   }
 }
 
@@ -90,7 +96,9 @@ void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
     out << (f ? ",\n    [" : "\n    [") << mesh.triangles(f, 0) << ", " << mesh.triangles(f, 1)
         << ", " << mesh.triangles(f, 2) << "]";
   }
-  out << (mesh.triangles.rows() ? "\n  ],\n" : "],\n") << "  \"boundary\": [";
+  out << (mesh.triangles.rows() ? "\n  ],\n" : "],\n");
+  write_triangle_layers(out, mesh.layers);
+  out << "  \"boundary\": [";
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
     out << (i == 0 ? "\n    " : i % kIndicesPerLine == 0 ? ",\n    " : ", ") << mesh.boundary[i];
   }
@@ -137,6 +145,7 @@ CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& na
           check.integer(abc[static_cast<std::size_t>(k)], JsonChecker::index(at, k), 0, n - 1);
     }
   }
+  mesh.layers = read_triangle_layers(check, root, static_cast<long>(mesh.triangles.rows()));
   const Json& boundary = check.array(check.member(root, "", "boundary"), "boundary");
   if (boundary.size() < 3) check.fail("boundary", "fewer than 3 vertices");
   for (std::size_t i = 0; i < boundary.size(); ++i) {

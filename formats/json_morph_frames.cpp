@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "formats/format_number.h"
 #include "formats/json_checker.h"
+#include "formats/json_triangle_layers.h"
 
 namespace morphkit {
 namespace {
@@ -22,8 +23,10 @@ void check_writable(const MorphFrames& m) {
   if (nf > 0 && (m.triangles.minCoeff() < 0 || m.triangles.maxCoeff() >= nv)) {
     fail("triangle vertex index out of range");
   }
-  if (m.depth.size() != 0 && (m.depth.size() != nf || !m.depth.allFinite())) {
-    fail("depth needs one finite value per triangle");
+  try {
+    check_triangle_layers(m.layers, static_cast<long>(nf));
+  } catch (const InvalidInput& e) {
+    fail(e.what());
   }
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     const MorphFrame& f = m.frames[i];
@@ -85,11 +88,7 @@ void write_morph_frames_json(std::ostream& out, const MorphFrames& m) {
         << m.triangles(f, 2) << "]";
   }
   out << (m.triangles.rows() ? "\n  ],\n" : "],\n");
-  if (m.depth.size()) {
-    out << "  \"depth\": ";
-    write_numbers(out, m.depth);
-    out << ",\n";
-  }
+  write_triangle_layers(out, m.layers);
   out << "  \"source\": {\n    \"vertices\": ";
   write_points(out, m.source, "      ");
   out << "\n  },\n  \"target\": {\n    \"vertices\": ";
@@ -133,9 +132,7 @@ MorphFrames read_morph_frames_json(std::istream& in, const std::string& name) {
           check.integer(abc[static_cast<std::size_t>(k)], JsonChecker::index(at, k), 0, nv - 1);
     }
   }
-  if (const Json* depth = check.optional_member(root, "depth")) {
-    m.depth = read_numbers(check, *depth, "depth", nf);
-  }
+  m.layers = read_triangle_layers(check, root, static_cast<long>(nf));
   const Json& frames = check.array(check.member(root, "", "frames"), "frames");
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const std::string at = JsonChecker::index("frames", i);

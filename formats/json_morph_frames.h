@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/geometry/polygon.h"
+#include "core/geometry/triangle_layers.h"
 
 namespace morphkit {
 
@@ -27,7 +28,7 @@ struct MorphFrames {
   Points2 source;                  ///< #V by 2
   Points2 target;                  ///< #V by 2
   std::vector<MorphFrame> frames;  ///< in output order (not necessarily sorted by t)
-  Eigen::VectorXd depth;  ///< #F per-triangle drawing depth (larger is in front); empty: omitted
+  TriangleLayers layers;           ///< optional per-triangle depth (larger in front) and parts
 };
 
 /// Writes the morph-frames JSON: keys in the documented order, numbers in shortest round-trip

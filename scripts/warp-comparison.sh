@@ -4,6 +4,7 @@
 # one row each (t = 0, 0.25, 0.5, 0.75, 1): rigid interpolation of a compatible mesh
 # (ct-triangulate | ct-refine | arap-interp | morph-render), line segments (morph-render --warp
 # beier-neely) and MLS rigid (--warp mls-rigid), with the hand-placed controls of testdata/warp/.
+# Each row is labelled with its method by morph-render --sheet-title.
 # Usage: scripts/warp-comparison.sh [OUT.png]   (default docs/warp-comparison.png)
 # Needs the tools built in ${MORPHKIT_BUILD_DIR:-build}/bin; python3 (standard library) stacks rows.
 set -euo pipefail
@@ -20,11 +21,12 @@ sheet=(--sheet-frames 5 --sheet-columns 5 --sheet-cell 128 --background white)
 "$b/ct-refine" "$tmp/mesh.json" -o "$tmp/refined.json"
 "$b/arap-interp" "$tmp/refined.json" --frames 9 -o "$tmp/frames.json"
 "$b/morph-render" "$tmp/frames.json" "${pair[@]}" --image-frame 128x128 --view image \
-  --size 128x128 "${sheet[@]}" --sheet "$tmp/1_rigid.png"
+  --size 128x128 "${sheet[@]}" --sheet-title "rigid interpolation (arap-interp)" \
+  --sheet "$tmp/1_rigid.png"
 "$b/morph-render" --warp beier-neely --lines testdata/warp/human_airplane_lines.json "${pair[@]}" \
-  --frames 9 "${sheet[@]}" --sheet "$tmp/2_lines.png"
+  --frames 9 "${sheet[@]}" --sheet-title "line segments (Beier-Neely)" --sheet "$tmp/2_lines.png"
 "$b/morph-render" --warp mls-rigid --points testdata/warp/human_airplane_points.json "${pair[@]}" \
-  --frames 9 "${sheet[@]}" --sheet "$tmp/3_mls.png"
+  --frames 9 "${sheet[@]}" --sheet-title "MLS rigid" --sheet "$tmp/3_mls.png"
 
 python3 - "$out" "$tmp/1_rigid.png" "$tmp/2_lines.png" "$tmp/3_mls.png" <<'PY'
 """Stacks same-width 8-bit RGB/RGBA PNGs top to bottom into one RGB PNG (standard library)."""

@@ -19,8 +19,9 @@ V swing(double angle) { return V(0, -std::cos(angle), -std::sin(angle)); }
 }  // namespace
 
 std::vector<Skeleton> procedural_motion(const ProceduralMotionOptions& o) {
-  if (o.kind != "walk" && o.kind != "wave" && o.kind != "turn") {
-    throw InvalidInput("unknown motion '" + o.kind + "' (walk, wave, turn)");
+  const bool posing = o.kind == "calibrate" || o.kind == "reach";
+  if (o.kind != "walk" && o.kind != "wave" && o.kind != "turn" && !posing) {
+    throw InvalidInput("unknown motion '" + o.kind + "' (walk, wave, turn, calibrate, reach)");
   }
   if (!(o.seconds > 0) || !(o.rate > 0) || !(o.height > 0)) {
     throw InvalidInput("motion duration, rate and height must be positive");
@@ -35,7 +36,10 @@ std::vector<Skeleton> procedural_motion(const ProceduralMotionOptions& o) {
   out.reserve(frames);
   for (int f = 0; f < frames; ++f) {
     const double t = f / o.rate, g = 2 * kPi * freq * t + phase;
-    const bool walking = o.kind != "wave";
+    const bool walking = o.kind == "walk" || o.kind == "turn";
+    // calibrate and reach: arms held away from the body; reach brings the right hand in front of
+    // the belly and back (p: 0 at the side, 1 in front) every 4 seconds.
+    const double p = o.kind == "reach" ? 0.5 - 0.5 * std::cos(2 * kPi * t / 4.0) : 0.0;
     const double leg = walking ? stride * std::sin(g) : 0.05 * std::sin(0.3 * g);
     Skeleton b;  // body coordinates: x to the subject's right, y up, -z forward
     b.row(0) = V(0, 0.95 * s + (walking ? 0.02 * s * std::cos(2 * g) : 0), 0);
@@ -55,16 +59,29 @@ std::vector<Skeleton> procedural_motion(const ProceduralMotionOptions& o) {
         upper = V(std::sin(a), -std::cos(a), -0.2).normalized();
         fore = V(std::sin(w) * 0.6, std::cos(w), -0.3).normalized();
       }
+      if (posing) {
+        const double sway = 0.03 * std::sin(0.5 * g);
+        upper = V(x * std::sin(0.6 + sway), -std::cos(0.6 + sway), 0);
+        fore = V(x * std::sin(0.75 + sway), -std::cos(0.75 + sway), 0);
+        if (side == 1 && p > 0) {
+          // The hand ends across the belly, 0.2 m in front of it; the elbow bends about 70
+          // degrees in the picture plane, so that the inner elbow does not fold over.
+          upper = ((1 - p) * upper + p * V(0.05, -0.9, -0.4).normalized()).normalized();
+          fore = ((1 - p) * fore + p * V(-0.85, 0.05, -0.35).normalized()).normalized();
+        }
+      }
       b.row(sh + 1) = b.row(sh) + 0.28 * s * upper;
       b.row(sh + 2) = b.row(sh + 1) + 0.25 * s * fore;
       b.row(sh + 3) = b.row(sh + 2) + 0.08 * s * fore;
       const int hip = side == 0 ? 12 : 16;
-      const double thigh = side == 0 ? leg : -leg;
+      const double thigh = posing ? 0 : side == 0 ? leg : -leg;
       const double knee =
           walking ? 0.5 * std::max(0.0, std::sin(g + (side ? kPi : 0) + 1.2)) : 0.05;
       b.row(hip) = b.row(0) + s * V(0.1 * x, -0.06, 0);
-      b.row(hip + 1) = b.row(hip) + 0.44 * s * swing(thigh);
-      b.row(hip + 2) = b.row(hip + 1) + 0.42 * s * swing(thigh - knee);
+      // Posing legs stand apart (0.15 rad out to the side), so that they do not touch.
+      const V out = V(x * std::sin(0.15), -std::cos(0.15), 0);
+      b.row(hip + 1) = b.row(hip) + 0.44 * s * (posing ? out : swing(thigh));
+      b.row(hip + 2) = b.row(hip + 1) + 0.42 * s * (posing ? out : swing(thigh - knee));
       b.row(hip + 3) = b.row(hip + 2) + s * V(0, -0.05, -0.12);
     }
     // Global placement: facing the camera (body -z is camera -z), walking toward it, or around.

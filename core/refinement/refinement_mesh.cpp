@@ -348,7 +348,8 @@ int RefinementMesh::split_edge(int a, int b) {
 }
 
 int RefinementMesh::insert_in_triangle(int t, const std::array<double, 3>& w) {
-  const auto [a, b, c] = tris_[t];
+  // Plain variables, not a structured binding: clang 14 cannot capture those in a lambda.
+  const int a = tris_[t][0], b = tris_[t][1], c = tris_[t][2];
   const auto at = [&](int side) {
     const auto& P = pos_[side];
     return Vec2(w[0] * P[a] + w[1] * P[b] + w[2] * P[c]);

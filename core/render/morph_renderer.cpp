@@ -77,12 +77,12 @@ void MorphRenderer::check_cover(const Texture& tex, const Points2& mesh, const c
                      ", " + std::to_string(mesh(i, 1)) + ") is outside it");
 }
 
-MorphRenderer::MorphRenderer(Triangles F, Points2 source, Points2 target, Eigen::VectorXd depth,
+MorphRenderer::MorphRenderer(Triangles F, Points2 source, Points2 target, TriangleLayers layers,
                              const RenderOptions& options)
     : F_(std::move(F)),
       source_(std::move(source)),
       target_(std::move(target)),
-      depth_(std::move(depth)),
+      layers_(std::move(layers)),
       options_(options) {
   const RenderOptions& o = options_;
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384) {
@@ -97,8 +97,10 @@ MorphRenderer::MorphRenderer(Triangles F, Points2 source, Points2 target, Eigen:
   }
   if (source_.rows() != target_.rows())
     throw InvalidInput("render: source and target sizes differ");
-  if (depth_.size() != 0 && depth_.size() != F_.rows()) {
-    throw InvalidInput("render: depth must have one value per triangle");
+  try {
+    check_triangle_layers(layers_, static_cast<long>(F_.rows()));
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string("render: ") + e.what());
   }
   for (Eigen::Index f = 0; f < F_.rows(); ++f) {
     for (int k = 0; k < 3; ++k) {
@@ -122,7 +124,8 @@ MorphRenderer::MorphRenderer(Triangles F, Points2 source, Points2 target, Eigen:
   order_.resize(static_cast<std::size_t>(F_.rows()));
   std::iota(order_.begin(), order_.end(), 0);
   std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
-    const double da = depth_.size() ? depth_[a] : 0, db = depth_.size() ? depth_[b] : 0;
+    const Eigen::VectorXd& d = layers_.depth;
+    const double da = d.size() ? d[a] : 0, db = d.size() ? d[b] : 0;
     return da != db ? da > db : a > b;
   });
   for (Eigen::Index f = 0; f < F_.rows(); ++f) {
@@ -151,7 +154,7 @@ void MorphRenderer::render(const Points2& frame, double t, const Eigen::VectorXd
   };
   Eigen::VectorXd values;
   if (o.fill == Fill::color_by) {
-    values = triangle_values(o.color_by, source_, frame, F_, rotations, depth_);
+    values = triangle_values(o.color_by, source_, frame, F_, rotations, layers_);
   }
   const bool diverging = o.color_by == ColorBy::rotation;
   const double span = o.value_hi - o.value_lo;
@@ -168,7 +171,9 @@ void MorphRenderer::render(const Points2& frame, double t, const Eigen::VectorXd
         const double v = values[f];
         const double s = diverging ? (o.value_hi > 0 ? v / o.value_hi : 0)
                                    : (span > 0 ? (v - o.value_lo) / span : 0);
-        c = colormap(diverging ? ColorScale::diverging : ColorScale::sequential, s);
+        c = o.color_by == ColorBy::part
+                ? colormap(ColorScale::categorical, v)
+                : colormap(diverging ? ColorScale::diverging : ColorScale::sequential, s);
       }
       const float a = c.a, col[4] = {c.r * a / 255.0f, c.g * a / 255.0f, c.b * a / 255.0f, a};
       canvas.fill_triangle(p[0], p[1], p[2],

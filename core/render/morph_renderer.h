@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry/polygon.h"
+#include "core/geometry/triangle_layers.h"
 #include "core/render/colormap.h"
 #include "core/render/coverage_canvas.h"
 #include "core/render/premultiplied_texture.h"
@@ -60,11 +61,11 @@ struct RenderOptions {
 class MorphRenderer {
 public:
   /// @param F  #F by 3 triangles.  @param source, target  #V by 2 end meshes (mesh units).
-  /// @param depth  #F per-triangle depth (larger in front) or empty.
+  /// @param layers  optional #F per-triangle depth (larger in front) and parts (ColorBy::part).
   /// @throws InvalidInput for mismatched sizes, indices out of range, bad options, a missing
   ///   image for Fill::texture, or an image that does not cover its mesh (a vertex maps outside
   ///   the image's pixel centres by more than half a pixel).
-  MorphRenderer(Triangles F, Points2 source, Points2 target, Eigen::VectorXd depth,
+  MorphRenderer(Triangles F, Points2 source, Points2 target, TriangleLayers layers,
                 const RenderOptions& options);
 
   /// Draws one frame at time t (texture weight) with #V by 2 vertices `frame` and #F `rotations`
@@ -86,7 +87,7 @@ private:
 
   Triangles F_;
   Points2 source_, target_;
-  Eigen::VectorXd depth_;
+  TriangleLayers layers_;
   RenderOptions options_;
   std::vector<int> order_;                  // near to far
   std::vector<std::pair<int, int>> edges_;  // each edge once, sorted

@@ -30,7 +30,7 @@ double condition(const Eigen::Matrix2d& B) {
 
 Eigen::VectorXd triangle_values(ColorBy what, const Points2& source, const Points2& frame,
                                 const Triangles& F, const Eigen::VectorXd& rotations,
-                                const Eigen::VectorXd& depth) {
+                                const TriangleLayers& layers) {
   const Eigen::Index nf = F.rows();
   if (what == ColorBy::rotation) {
     if (rotations.size() != nf) {
@@ -42,11 +42,19 @@ Eigen::VectorXd triangle_values(ColorBy what, const Points2& source, const Point
     return rotations;
   }
   if (what == ColorBy::depth) {
-    if (depth.size() != nf) {
-      throw InvalidInput(depth.size() == 0 ? "the morph has no per-triangle depth"
-                                           : "depth: wrong count");
+    if (layers.depth.size() != nf) {
+      throw InvalidInput(layers.depth.size() == 0 ? "the morph has no per-triangle depth"
+                                                  : "depth: wrong count");
     }
-    return depth;
+    return layers.depth;
+  }
+  if (what == ColorBy::part) {
+    if (layers.part.size() != nf) {
+      throw InvalidInput(layers.part.size() == 0
+                             ? "the morph has no body parts (they come from pose-deform)"
+                             : "parts: wrong count");
+    }
+    return layers.part.cast<double>();
   }
   if (source.rows() != frame.rows()) throw InvalidInput("frame and source sizes differ");
   Eigen::VectorXd values(nf);

@@ -76,6 +76,11 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
     }
   }
   if (nf == 0) return fail("mesh has no triangles");
+  try {
+    check_triangle_layers(mesh.layers, nf);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
 
   std::vector<char> used(nv, 0);
   for (int f = 0; f < nf; ++f) {
@@ -209,8 +214,10 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
     return fail("input vertex " + to_string(expected) + " is not on the boundary");
   }
 
-  // Positive triangles plus a simple boundary make each mesh an embedding of the disk.
+  // Positive triangles plus a simple boundary make each mesh an embedding of the disk. A layered
+  // source (a posed body) is only locally injective: its parts may overlap, drawn by depth.
   for (const Points2* V : {&S, &T}) {
+    if (V == &S && mesh.layers.depth.size() != 0) continue;
     Points2 poly(static_cast<Eigen::Index>(ref.size()), 2);
     for (std::size_t k = 0; k < ref.size(); ++k) {
       poly.row(static_cast<Eigen::Index>(k)) =

@@ -21,7 +21,9 @@ struct MeshValidity {
 /// loop up to a cyclic start, in either direction; input vertices 0..N-1 in increasing cyclic order
 /// along `mesh.boundary` (so for clockwise input, `mesh.boundary` is the reverse of the triangles'
 /// counter-clockwise loop); and that loop a simple polygon in each mesh (validate_polygon()), which
-/// with positive triangles makes each mesh an embedding of the disk.
+/// with positive triangles makes each mesh an embedding of the disk. The one exception: a source
+/// with a per-triangle depth (mesh.layers) may overlap itself, so its loop need not be simple.
+/// The layers, when present, must have one entry per triangle (check_triangle_layers()).
 /// Never throws on a malformed mesh: it reports the first problem, one line, naming the triangle,
 /// edge or vertex and the mesh ("source"/"target") concerned.
 MeshValidity check_compatible_mesh(const CompatibleMesh& mesh);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "core/errors.h"
@@ -51,6 +52,83 @@ void map_pixels(const PointMap& f, int width, int height, double sx, double sy, 
   }
 }
 
+// The inverse of a piecewise-linear forward map on a regular grid of image points: node (i, j)
+// at image point (x0 + i step, y0 + j step) goes to frame point (F[2k], F[2k + 1]), k = j gw + i.
+// Each cell is split into two triangles, rasterised into the width x height output (output
+// pixel centre (c, r) is frame point ((c + 0.5) sx - 0.5, (r + 0.5) sy - 0.5)); every output
+// pixel centre inside a triangle gets its image point by barycentric interpolation and
+// covered = 1. Triangles are drawn in row-major cell order, so where the map folds the last
+// one wins.
+void invert_grid(const std::vector<double>& F, double x0, double y0, int step, int gw, int gh,
+                 int width, int height, double sx, double sy, std::vector<float>& out,
+                 std::vector<std::uint8_t>& covered) {
+  out.assign(2 * static_cast<std::size_t>(width) * height, 0.0f);
+  covered.assign(static_cast<std::size_t>(width) * height, 0);
+  std::vector<double> px(static_cast<std::size_t>(gw) * gh), py(px.size());
+  for (std::size_t k = 0; k < px.size(); ++k) {
+    px[k] = (F[2 * k] + 0.5) / sx - 0.5, py[k] = (F[2 * k + 1] + 0.5) / sy - 0.5;
+  }
+  constexpr double kEps = 1e-9;
+  const auto triangle = [&](std::size_t k0, std::size_t k1, std::size_t k2, double u0, double v0,
+                            double u1, double v1, double u2, double v2) {
+    const double ax = px[k0], ay = py[k0];
+    const double e1x = px[k1] - ax, e1y = py[k1] - ay, e2x = px[k2] - ax, e2y = py[k2] - ay;
+    const double det = e1x * e2y - e1y * e2x;
+    if (!(std::abs(det) > 1e-12)) return;
+    const double lo_x = std::min({ax, px[k1], px[k2]}), hi_x = std::max({ax, px[k1], px[k2]});
+    const double lo_y = std::min({ay, py[k1], py[k2]}), hi_y = std::max({ay, py[k1], py[k2]});
+    if (hi_x < 0 || hi_y < 0 || lo_x > width - 1 || lo_y > height - 1) return;
+    const int c0 = std::max(0, static_cast<int>(std::ceil(lo_x - 1e-7)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::floor(hi_x + 1e-7)));
+    const int r0 = std::max(0, static_cast<int>(std::ceil(lo_y - 1e-7)));
+    const int r1 = std::min(height - 1, static_cast<int>(std::floor(hi_y + 1e-7)));
+    // Barycentric coordinates l1, l2 and l0 = 1 - l1 - l2 are linear along a row,
+    // l = A + B col: each row's covered span is solved for directly and the image point, also
+    // linear in col, written without a test per pixel.
+    const double inv = 1 / det;
+    const double du1 = u1 - u0, dv1 = v1 - v0, du2 = u2 - u0, dv2 = v2 - v0;
+    const double b1 = e2y * inv, b2 = -e1y * inv, b0 = -b1 - b2;
+    for (int r = r0; r <= r1; ++r) {
+      const double dy = r - ay;
+      const double a1 = (-ax * e2y - dy * e2x) * inv, a2 = (e1x * dy + e1y * ax) * inv;
+      const double a0 = 1 - a1 - a2;
+      double lo = c0, hi = c1;
+      bool empty = false;
+      const auto limit = [&](double a, double b) {  // a + b col >= -kEps
+        if (b > 0) {
+          lo = std::max(lo, std::ceil((-kEps - a) / b));
+        } else if (b < 0) {
+          hi = std::min(hi, std::floor((-kEps - a) / b));
+        } else if (a < -kEps) {
+          empty = true;
+        }
+      };
+      limit(a0, b0), limit(a1, b1), limit(a2, b2);
+      if (empty || lo > hi) continue;
+      const double ua = u0 + a1 * du1 + a2 * du2, ub = b1 * du1 + b2 * du2;
+      const double va = v0 + a1 * dv1 + a2 * dv2, vb = b1 * dv1 + b2 * dv2;
+      const std::size_t row = static_cast<std::size_t>(r) * width;
+      float* o = out.data() + 2 * row;
+      std::uint8_t* cov = covered.data() + row;
+      for (int col = static_cast<int>(lo), end = static_cast<int>(hi); col <= end; ++col) {
+        o[2 * col] = static_cast<float>(ua + ub * col);
+        o[2 * col + 1] = static_cast<float>(va + vb * col);
+        cov[col] = 1;
+      }
+    }
+  };
+  for (int j = 0; j + 1 < gh; ++j) {
+    const double v0 = y0 + j * step, v1 = v0 + step;
+    for (int i = 0; i + 1 < gw; ++i) {
+      const double u0 = x0 + i * step, u1 = u0 + step;
+      const std::size_t k00 = static_cast<std::size_t>(j) * gw + i, k10 = k00 + 1, k01 = k00 + gw,
+                        k11 = k01 + 1;
+      triangle(k00, k10, k11, u0, v0, u1, v0, u1, v1);
+      triangle(k00, k11, k01, u0, v0, u1, v1, u0, v1);
+    }
+  }
+}
+
 }  // namespace
 
 WarpMorph::WarpMorph(const RgbaImage& source, const RgbaImage& target, Points2 source_controls,
@@ -81,6 +159,32 @@ WarpMorph::WarpMorph(const RgbaImage& source, const RgbaImage& target, Points2 s
     }
   } else {
     MlsWarp(source_controls_, target_controls_, options_.mls);
+    // The frame controls stay within |target_i - source_i| of either end: a grid reaching that
+    // far (plus two cells) beyond each image covers the output near the image; pixels beyond
+    // it take the exact backward map (render()).
+    const double moved = (target_controls_ - source_controls_).rowwise().norm().maxCoeff();
+    const int step = options_.grid_step;
+    const std::size_t budget = options_.precompute ? std::size_t{1} << 23 : 0;
+    const auto grid = [&](const PremultipliedTexture& image, const Points2& controls) {
+      const int size = std::max(image.width, image.height);
+      const double margin = std::min(std::ceil(moved) + 2.0 * step, 1.0 * size);
+      const int m = static_cast<int>(std::ceil(margin / step)) * step;
+      MlsGrid g;
+      g.x0 = -m, g.y0 = -m;
+      g.gw = (image.width - 1 + 2 * m + step - 1) / step + 1;
+      g.gh = (image.height - 1 + 2 * m + step - 1) / step + 1;
+      Points2 nodes(static_cast<Eigen::Index>(g.gw) * g.gh, 2);
+      for (int j = 0; j < g.gh; ++j) {
+        for (int i = 0; i < g.gw; ++i) {
+          nodes.row(static_cast<Eigen::Index>(j) * g.gw + i) << g.x0 + i * step, g.y0 + j * step;
+        }
+      }
+      g.field =
+          std::make_shared<const MlsPrecomputed>(controls, std::move(nodes), options_.mls, budget);
+      return g;
+    };
+    source_grid_ = grid(source_, source_controls_);
+    target_grid_ = grid(target_, target_controls_);
   }
 }
 
@@ -89,37 +193,22 @@ Points2 WarpMorph::controls_at(double t) const {
   return (1 - t) * source_controls_ + t * target_controls_;
 }
 
-void WarpMorph::render(double t, int width, int height, RgbaImage& out) const {
+void WarpMorph::check_size(int width, int height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384) {
     throw InvalidInput("warp: output size must be 1..16384 pixels each way");
   }
-  t = std::clamp(t, 0.0, 1.0);
-  const Points2 frame = controls_at(t);
-  const double sx = static_cast<double>(source_.width) / width;
-  const double sy = static_cast<double>(source_.height) / height;
-  std::vector<float> to_source, to_target;
-  const bool use_source = t<1, use_target = t> 0;
-  const auto positions = [&](const Points2& image_controls, std::vector<float>& out_positions) {
-    if (options_.method == WarpMethod::beier_neely) {
-      const LineSegmentWarp warp(frame, image_controls, options_.lines);
-      map_pixels([&](const Eigen::Vector2d& x) { return warp.map(x); }, width, height, sx, sy,
-                 options_.grid_step, out_positions);
-    } else {
-      const MlsWarp warp(frame, image_controls, options_.mls);
-      map_pixels([&](const Eigen::Vector2d& x) { return warp.map(x); }, width, height, sx, sy,
-                 options_.grid_step, out_positions);
-    }
-  };
-  if (use_source) positions(source_controls_, to_source);
-  if (use_target) positions(target_controls_, to_target);
+}
+
+void WarpMorph::compose(const std::vector<float>* to_source, const std::vector<float>* to_target,
+                        float tw, int width, int height, RgbaImage& out) const {
+  const bool use_source = to_source != nullptr, use_target = to_target != nullptr;
   out.width = width, out.height = height;
   out.pixels.resize(4 * static_cast<std::size_t>(width) * height);
-  const float tw = static_cast<float>(t);
   const Rgba8 bg = options_.background;
   for (std::size_t i = 0, n = static_cast<std::size_t>(width) * height; i < n; ++i) {
     float a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0}, c[4];
-    if (use_source) sample_bilinear(source_, to_source[2 * i], to_source[2 * i + 1], a);
-    if (use_target) sample_bilinear(target_, to_target[2 * i], to_target[2 * i + 1], b);
+    if (use_source) sample_bilinear(source_, (*to_source)[2 * i], (*to_source)[2 * i + 1], a);
+    if (use_target) sample_bilinear(target_, (*to_target)[2 * i], (*to_target)[2 * i + 1], b);
     for (int q = 0; q < 4; ++q)
       c[q] = !use_target ? a[q] : !use_source ? b[q] : (1 - tw) * a[q] + tw * b[q];
     std::uint8_t* p = &out.pixels[4 * i];
@@ -141,6 +230,74 @@ void WarpMorph::render(double t, int width, int height, RgbaImage& out) const {
       p[3] = static_cast<std::uint8_t>(alpha);
     }
   }
+}
+
+void WarpMorph::positions(bool source, const Points2& frame, int width, int height,
+                          std::vector<float>& out_positions) const {
+  const Points2& image_controls = source ? source_controls_ : target_controls_;
+  if (frame.rows() != image_controls.rows() || frame.cols() != 2) {
+    throw InvalidInput("warp: frame controls: " + std::to_string(frame.rows()) +
+                       " rows, the morph has " + std::to_string(image_controls.rows()));
+  }
+  const double sx = static_cast<double>(source_.width) / width;
+  const double sy = static_cast<double>(source_.height) / height;
+  if (options_.method == WarpMethod::beier_neely) {
+    const LineSegmentWarp warp(frame, image_controls, options_.lines);
+    map_pixels([&](const Eigen::Vector2d& x) { return warp.map(x); }, width, height, sx, sy,
+               options_.grid_step, out_positions);
+  } else {
+    const MlsGrid& g = source ? source_grid_ : target_grid_;
+    std::vector<double> forward;
+    g.field->map_nodes(frame, forward);
+    std::vector<std::uint8_t> covered;
+    invert_grid(forward, g.x0, g.y0, options_.grid_step, g.gw, g.gh, width, height, sx, sy,
+                out_positions, covered);
+    // Output pixels beyond the deformed grid: the exact backward MLS (frame -> image).
+    std::unique_ptr<MlsWarp> backward;
+    bool usable = true;
+    for (std::size_t i = 0; i < covered.size(); ++i) {
+      if (covered[i]) continue;
+      const int c = static_cast<int>(i % width), r = static_cast<int>(i / width);
+      Eigen::Vector2d x((c + 0.5) * sx - 0.5, (r + 0.5) * sy - 0.5);
+      if (!backward && usable) {
+        try {
+          backward = std::make_unique<MlsWarp>(frame, image_controls, options_.mls);
+        } catch (const InvalidInput&) {
+          usable = false;  // frame controls coincide: keep the frame point
+        }
+      }
+      if (backward) x = backward->map(x);
+      out_positions[2 * i] = static_cast<float>(x.x());
+      out_positions[2 * i + 1] = static_cast<float>(x.y());
+    }
+  }
+}
+
+void WarpMorph::render(double t, int width, int height, RgbaImage& out) const {
+  check_size(width, height);
+  t = std::clamp(t, 0.0, 1.0);
+  const Points2 frame = controls_at(t);
+  std::vector<float> to_source, to_target;
+  const bool use_source = t<1, use_target = t> 0;
+  if (use_source) positions(true, frame, width, height, to_source);
+  if (use_target) positions(false, frame, width, height, to_target);
+  compose(use_source ? &to_source : nullptr, use_target ? &to_target : nullptr,
+          static_cast<float>(t), width, height, out);
+}
+
+void WarpMorph::render_image(bool source, const Points2& frame, int width, int height,
+                             RgbaImage& out) const {
+  check_size(width, height);
+  std::vector<float> to_image;
+  positions(source, frame, width, height, to_image);
+  compose(source ? &to_image : nullptr, source ? nullptr : &to_image, source ? 0.0f : 1.0f, width,
+          height, out);
+}
+
+RgbaImage WarpMorph::render_image(bool source, const Points2& frame, int width, int height) const {
+  RgbaImage out;
+  render_image(source, frame, width, height, out);
+  return out;
 }
 
 RgbaImage WarpMorph::render(double t, int width, int height) const {

@@ -96,3 +96,10 @@ test -s '${work}/frame_0005.png' && test -s '${work}/sheet.png' && test -s '${wo
   set_tests_properties("cli: ${mr}: pipeline ct-triangulate | ct-refine | arap-interp | morph-render"
     PROPERTIES LABELS "cli;${mr}")
 endif()
+
+# --- --sheet-title and --color-by part
+cli_test(${mr} "contact sheet with a title"
+  ARGS ${F} --size 64x64 --sheet @OUT@/sheet.png --sheet-title "rigid interpolation"
+  FILES @OUT@/sheet.png)
+cli_test(${mr} "--color-by part needs a posed morph" RC 3 OUT_EMPTY
+  ARGS ${F} --color-by part --sheet @OUT@/sheet.png STDERR_REGEX "no body parts")

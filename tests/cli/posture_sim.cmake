@@ -7,3 +7,17 @@ cli_test(${ps} "deterministic for a seed"
 cli_test(${ps} "usage: no outputs" RC 2 ARGS --motion walk)
 cli_test(${ps} "usage: unknown motion" RC 2 ARGS --motion dance -k @OUT@/k.csv -m @OUT@/m.csv)
 cli_test(${ps} "calibrate: missing folder" RC 3 ARGS --calibrate @OUT@/no_such_dir STDERR_REGEX "no_such_dir")
+foreach(motion calibrate reach)
+  cli_test(${ps} "motion ${motion}"
+    ARGS --motion ${motion} --seconds 2 -k @OUT@/k.csv -m @OUT@/m.csv FILES @OUT@/k.csv @OUT@/m.csv)
+endforeach()
+cli_test(${ps} "silhouette and calibration skeleton"
+  ARGS --motion calibrate --seconds 0.1 --silhouette @OUT@/s.png --calibration-skeleton @OUT@/s.json
+       --image-size 200x300
+  FILES @OUT@/s.png @OUT@/s.json REPEAT @OUT@/s.png @OUT@/s.json)
+cli_test(${ps} "silhouette: --frame beyond the motion" RC 3 OUT_EMPTY
+  ARGS --motion reach --seconds 1 --frame 30 --silhouette @OUT@/s.png STDERR_REGEX "--frame 30")
+cli_test(${ps} "usage: --calibration-skeleton needs --silhouette" RC 2
+  ARGS --motion calibrate --calibration-skeleton @OUT@/s.json)
+cli_test(${ps} "usage: bad --image-size" RC 2
+  ARGS --motion calibrate --silhouette @OUT@/s.png --image-size 10x10)

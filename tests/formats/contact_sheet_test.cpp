@@ -25,6 +25,37 @@ TEST_CASE("contact sheet: cells in a grid over the background, captions below", 
   CHECK_THROWS_AS(make_contact_sheet(cells, {"one"}, 3), InvalidInput);
 }
 
+TEST_CASE("contact sheet: a title strip above the cells", "[sheet]") {
+  const std::vector<RgbaImage> cells(3, RgbaImage(100, 80, {200, 0, 0, 255}));
+  const std::vector<std::string> captions{"t = 0", "t = 0.5", "t = 1"};
+  const RgbaImage plain = make_contact_sheet(cells, captions, 3);
+  const RgbaImage titled =
+      make_contact_sheet(cells, captions, 3, {255, 255, 255, 255}, 0, "MLS rigid");
+  const int header = contact_sheet_title_height(80), gap = 4;
+  CHECK(header == 14 + 12);
+  CHECK(titled.width == plain.width);
+  CHECK(titled.height == plain.height + header);
+  // The cells and captions move down by the strip, unchanged.
+  bool same = true;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x) same &= plain.at(x, y) == titled.at(x, y + header);
+  CHECK(same);
+  int ink = 0, right = 0;  // dark title pixels, left-aligned in the strip
+  for (int y = 0; y < header + gap; ++y)
+    for (int x = 0; x < titled.width; ++x) {
+      const bool dark = titled.at(x, y).r < 128;
+      ink += dark, right += dark && x > titled.width / 2;
+    }
+  CHECK(ink > 20);
+  CHECK(right == 0);
+  // A long title is shrunk into the sheet's width; a line break is refused.
+  const RgbaImage long_title =
+      make_contact_sheet(cells, captions, 3, {255, 255, 255, 255}, 0, std::string(200, 'W'));
+  CHECK(long_title.width == plain.width);
+  CHECK_THROWS_AS(make_contact_sheet(cells, captions, 3, {255, 255, 255, 255}, 0, "a\nb"),
+                  InvalidInput);
+}
+
 TEST_CASE("colour legend: a bar of the scale in the bottom-left corner", "[sheet]") {
   RgbaImage img(600, 400, {0, 0, 0, 0});
   draw_colour_legend(img, ColorScale::diverging, "-90 deg", "90 deg", "rotation");

@@ -35,7 +35,7 @@ MorphFrames random_morph(unsigned seed, bool optional_fields) {
     if (optional_fields) f.rotations = Eigen::VectorXd::Constant(4, t * 4.1);
     m.frames.push_back(f);
   }
-  if (optional_fields) m.depth = Eigen::VectorXd::LinSpaced(4, 0, 1);
+  if (optional_fields) m.layers.depth = Eigen::VectorXd::LinSpaced(4, 0, 1);
   return m;
 }
 
@@ -61,7 +61,7 @@ TEST_CASE("json_morph_frames: round trip is exact, with and without the optional
       CHECK(back.triangles == m.triangles);
       CHECK(back.source == m.source);
       CHECK(back.target == m.target);
-      CHECK(back.depth == m.depth);
+      CHECK(back.layers.depth == m.layers.depth);
       REQUIRE(back.frames.size() == m.frames.size());
       for (std::size_t i = 0; i < m.frames.size(); ++i) {
         CHECK(back.frames[i].t == m.frames[i].t);

@@ -2,9 +2,7 @@
 # clang, see cmake/fuzz.cmake; scripts/fuzz.sh builds and runs them). Seeds: testdata/fuzz/<name>/.
 #
 # The targets link their own copy of core/ and formats/ without core/refinement/ and core/render/,
-# which no reader and not the triangulation use: it keeps the instrumented build smaller, and
-# clang 14 cannot compile core/refinement/refinement_mesh.cpp (a lambda capturing a structured
-# binding, accepted by GCC, is C++20 and only in clang 16).
+# which no reader and not the triangulation use: it keeps the instrumented build smaller.
 file(GLOB_RECURSE fuzz_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 list(FILTER fuzz_core_sources EXCLUDE REGEX "/core/(refinement|render)/")
 file(GLOB fuzz_formats_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/formats/*.cpp)

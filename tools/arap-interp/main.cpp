@@ -101,7 +101,7 @@ int run(const Args& a) {
   const ArapInterpolator arap =
       with_input_context(name, [&] { return ArapInterpolator(mesh, a.arap); });
   const auto factorised = Clock::now();
-  MorphFrames morph{mesh.triangles, mesh.source, mesh.target, {}, {}};
+  MorphFrames morph{mesh.triangles, mesh.source, mesh.target, {}, mesh.layers};
   for (double t : times) {
     MorphFrame frame{t, arap.evaluate(t), {}};
     if (!a.no_rotations && a.arap.method == InterpolationMethod::arap)

@@ -9,6 +9,7 @@
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
 #include "formats/output_file.h"
+#include "core/errors.h"
 #include "formats/read_compatible_mesh_file.h"
 #include "formats/report.h"
 #include "tools/common/log.h"
@@ -65,6 +66,11 @@ int run(Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance);
+  if (!input.layers.empty()) {
+    // Refinement changes the triangles, so per-triangle depth and parts would no longer apply.
+    throw InvalidInput((a.input == "-" ? std::string("<stdin>") : a.input) +
+                       ": a layered (posed) mesh cannot be refined; run ct-refine before pose-deform");
+  }
   const MeshQuality before = mesh_quality(input);
   log.info("read " + std::to_string(before.vertices) + " vertices, " +
            std::to_string(before.triangles) + " triangles; min angle " +

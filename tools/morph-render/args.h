@@ -25,12 +25,13 @@ struct Args {
   int sheet_frames = 9;      ///< --sheet-frames: K frames picked evenly
   int sheet_columns = 0;     ///< --sheet-columns: 0 = ceil(sqrt(K))
   int sheet_cell = 256;      ///< --sheet-cell: cell width in pixels
+  std::string sheet_title;   ///< --sheet-title: one line above the sheet's cells; "" none
   std::string video;         ///< --video: .gif (built in) or .mp4/... (ffmpeg)
   double fps = 12;           ///< --fps
   std::string source_image;  ///< --source-image: texture of the source mesh
   std::string target_image;  ///< --target-image: texture of the target mesh
   std::string image_frame;   ///< --image-frame WxH: the mesh's pixel frame; "" = each image's size
-  std::string color_by;      ///< --color-by rotation|distortion|depth; "" = none
+  std::string color_by;      ///< --color-by rotation|distortion|depth|part; "" = none
   std::string color;         ///< --color: flat fill colour
   std::string background;    ///< --background COLOR; "" = transparent
   bool no_legend = false;    ///< --no-legend
@@ -108,6 +109,12 @@ inline void add_args(CLI::App& app, Args& a) {
       ->type_name("PIXELS")
       ->capture_default_str()
       ->check(CLI::Range(32, 4096));
+  app.add_option("--sheet-title", a.sheet_title, "One line of text above the sheet's cells")
+      ->type_name("TEXT")
+      ->check([](const std::string& t) {
+        return t.find_first_of("\r\n") == std::string::npos ? std::string()
+                                                            : std::string("must be one line");
+      });
   app.add_option("--video", a.video, "Video of all frames: .gif, or .mp4/.mkv/.avi with ffmpeg")
       ->type_name("FILE")
       ->check(output_file());
@@ -125,8 +132,9 @@ inline void add_args(CLI::App& app, Args& a) {
                  "scaled onto it")
       ->type_name("WxH")
       ->check(size_check);
-  app.add_option("--color-by", a.color_by, "Colour triangles by rotation, distortion or depth")
-      ->check(CLI::IsMember({"rotation", "distortion", "depth"}))
+  app.add_option("--color-by", a.color_by,
+                 "Colour triangles by rotation, distortion, depth or (body) part")
+      ->check(CLI::IsMember({"rotation", "distortion", "depth", "part"}))
       ->type_name("WHAT");
   app.add_option("--color", a.color, "Flat fill colour")->check(colour_check)->type_name("COLOR");
   app.add_option("--background", a.background, "Opaque background (default transparent)")

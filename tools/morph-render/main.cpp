@@ -28,7 +28,7 @@ RgbaImage contact_sheet(const Args& a, const Setup& s, const MorphFrames& m) {
   cell.width = a.sheet_cell;
   cell.height = std::max(
       1, static_cast<int>(std::lround(1.0 * a.sheet_cell * cell.height / s.options.width)));
-  const MorphRenderer renderer(m.triangles, m.source, m.target, m.depth, cell);
+  const MorphRenderer renderer(m.triangles, m.source, m.target, m.layers, cell);
   std::vector<RgbaImage> cells;
   std::vector<std::string> captions;
   for (int j = 0; j < k; ++j) {
@@ -41,7 +41,7 @@ RgbaImage contact_sheet(const Args& a, const Setup& s, const MorphFrames& m) {
   const int sheet_width = std::min(columns, k) * (a.sheet_cell + 4) + 4;
   RgbaImage sheet = make_contact_sheet(
       cells, captions, columns, cell.opaque ? cell.background : Rgba8{255, 255, 255, 255},
-      s.legend_title.empty() ? 0 : colour_legend_height(sheet_width));
+      s.legend_title.empty() ? 0 : colour_legend_height(sheet_width), a.sheet_title);
   s.legend(sheet);
   return sheet;
 }
@@ -60,7 +60,7 @@ int run(const Args& a) {
   const Setup s = make_setup(a, m, name);
   const RenderOptions& o = s.options;
   const MorphRenderer renderer = with_input_context(
-      name, [&] { return MorphRenderer(m.triangles, m.source, m.target, m.depth, o); });
+      name, [&] { return MorphRenderer(m.triangles, m.source, m.target, m.layers, o); });
 
   std::vector<RgbaImage> video(a.video.empty() ? 0 : m.frames.size());
   std::vector<std::unique_ptr<CoverageCanvas>> canvases(static_cast<std::size_t>(a.threads));

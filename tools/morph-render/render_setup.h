@@ -68,7 +68,7 @@ inline void colour_range(Setup& s, const MorphFrames& m, const std::string& name
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     const Eigen::VectorXd v = with_input_context(name + ": frames[" + std::to_string(i) + "]", [&] {
       return triangle_values(o.color_by, m.source, m.frames[i].vertices, m.triangles,
-                             m.frames[i].rotations, m.depth);
+                             m.frames[i].rotations, m.layers);
     });
     const bool symmetric = o.color_by == ColorBy::rotation;
     for (double x : v) {
@@ -115,9 +115,11 @@ inline Setup make_setup(const Args& a, const MorphFrames& m, const std::string& 
   if (o.fill == Fill::color_by) {
     o.color_by = a.color_by == "rotation"     ? ColorBy::rotation
                  : a.color_by == "distortion" ? ColorBy::distortion
+                 : a.color_by == "part"       ? ColorBy::part
                                               : ColorBy::depth;
     colour_range(s, m, name);
-    if (!a.no_legend) {
+    // Parts are categories: their colours are listed in docs/man/morph-render.md, not on a bar.
+    if (!a.no_legend && o.color_by != ColorBy::part) {
       s.legend_title = o.color_by == ColorBy::distortion ? "distortion sigma1/sigma2" : a.color_by;
     }
   }

@@ -69,7 +69,8 @@ inline int run_warp(const Args& a, const Log& log) {
         a.sheet_columns ? a.sheet_columns : static_cast<int>(std::ceil(std::sqrt(k)));
     write_png(a.sheet,
               make_contact_sheet(cells, captions, columns,
-                                 o.opaque ? o.background : Rgba8{255, 255, 255, 255}),
+                                 o.opaque ? o.background : Rgba8{255, 255, 255, 255}, 0,
+                                 a.sheet_title),
               a.png_level);
   }
   if (!video.empty()) {

@@ -2,6 +2,7 @@
 #pragma once
 /// @file
 /// posture-sim's command line (docs/man/posture-sim.md).
+#include <cstdio>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -23,12 +24,16 @@ struct Args {
   std::string calibrate;           ///< --calibrate DIR: print noise figures of joints_*.txt
   std::string bvh;                 ///< --bvh FILE: mocap from BVH instead of --motion
   std::string joint_map;           ///< --joint-map FILE: BVH joint map JSON; "" uses the built-in
+  std::string silhouette;          ///< --silhouette FILE.png: capsule figure of mocap frame --frame
+  std::string skeleton_out;        ///< --calibration-skeleton FILE.json: its joints and posture
+  int frame = 0;                   ///< --frame: the mocap row (0-based) drawn by --silhouette
+  std::string image_size = "256x256";  ///< --image-size WxH of --silhouette
   int verbosity = 0;
 };
 
 inline void add_args(CLI::App& app, Args& a) {
   app.add_option("--motion", a.motion.kind, "Procedural motion")
-      ->check(CLI::IsMember({"walk", "wave", "turn"}))
+      ->check(CLI::IsMember({"walk", "wave", "turn", "calibrate", "reach"}))
       ->capture_default_str();
   app.add_option("--seconds", a.motion.seconds, "Duration")
       ->check(CLI::Range(0.1, 3600.0))
@@ -66,10 +71,36 @@ inline void add_args(CLI::App& app, Args& a) {
   app.add_option("--calibrate", a.calibrate,
                  "Print jitter and bone-length variation of the UTKinect files joints_*.txt in DIR")
       ->type_name("DIR");
+  app.add_option("--silhouette", a.silhouette,
+                 "Draw mocap row --frame as a capsule silhouette (white on black PNG)")
+      ->type_name("FILE")
+      ->check(output_file());
+  app.add_option("--calibration-skeleton", a.skeleton_out,
+                 "With --silhouette: write the figure's 2D joints and 3D posture (JSON)")
+      ->type_name("FILE")
+      ->check(output_file());
+  app.add_option("--frame", a.frame, "Mocap row (0-based) for --silhouette")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--image-size", a.image_size, "Silhouette size WxH in pixels")
+      ->check([](const std::string& s) {
+        int w = 0, h = 0;
+        char x = 0, rest = 0;
+        return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && x == 'x' &&
+                       w >= 16 && h >= 16 && w <= 8192 && h <= 8192
+                   ? std::string()
+                   : std::string("expected WxH, 16..8192 each");
+      })
+      ->capture_default_str();
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
-    if (a.calibrate.empty() && (a.kinect_out.empty() || a.mocap_out.empty())) {
-      throw CLI::ValidationError("-k, -m", "both are required unless --calibrate is given");
+    if (!a.skeleton_out.empty() && a.silhouette.empty()) {
+      throw CLI::ValidationError("--calibration-skeleton", "needs --silhouette");
+    }
+    if (a.calibrate.empty() && a.silhouette.empty() &&
+        (a.kinect_out.empty() || a.mocap_out.empty())) {
+      throw CLI::ValidationError("-k, -m",
+                                 "both are required unless --calibrate or --silhouette is given");
     }
     a.motion.seed = a.kinect.seed = static_cast<std::uint64_t>(a.seed);
     a.kinect.seed += 1000003;  // independent of the motion's draws

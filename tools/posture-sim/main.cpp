@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/deform/capsule_silhouette.h"
+#include "core/deform/frame_posture.h"
+#include "core/errors.h"
 #include "core/posture/kinect_noise_figures.h"
 #include "core/posture/kinect_simulator.h"
 #include "core/posture/procedural_motion.h"
@@ -14,7 +17,9 @@
 #include "formats/format_error.h"
 #include "formats/format_number.h"
 #include "formats/json_joint_map.h"
+#include "formats/json_calibration_skeleton.h"
 #include "formats/output_file.h"
+#include "formats/png_image.h"
 #include "formats/skeleton_csv.h"
 #include "formats/utkinect_skeletons.h"
 #include "tools/common/log.h"
@@ -47,6 +52,34 @@ int calibrate(const Args& a, const Log& log) {
   return 0;
 }
 
+// The capsule figure of one mocap frame, framed by an orthographic camera (core/deform).
+void silhouette(const Args& a, const std::vector<Skeleton>& mocap, const Log& log) {
+  if (a.frame >= static_cast<int>(mocap.size())) {
+    throw InvalidInput("--frame " + std::to_string(a.frame) + ": the motion has only " +
+                       std::to_string(mocap.size()) + " frames");
+  }
+  int w = 0, h = 0;
+  std::sscanf(a.image_size.c_str(), "%dx%d", &w, &h);
+  const Skeleton& posture = mocap[static_cast<std::size_t>(a.frame)];
+  const JointCamera camera = frame_posture(posture, w, h);
+  CapsuleFigure figure;  // limbs 5 cm and head 11 cm in radius, at the camera's scale
+  figure.limb_radius = 0.05 * camera.scale, figure.head_radius = 0.11 * camera.scale;
+  const SilhouetteMask mask = render_capsule_silhouette(camera.project(posture), w, h, figure);
+  RgbaImage image(w, h);
+  for (int i = 0; i < w * h; ++i) {
+    const std::uint8_t v = mask.pixels[static_cast<std::size_t>(i)];
+    image.set(i % w, i / w, Rgba8{v, v, v, 255});
+  }
+  write_png(a.silhouette, image);
+  if (!a.skeleton_out.empty()) {
+    const CalibrationSkeleton s{camera.project(posture), true, posture, w, h};
+    write_file_atomically(a.skeleton_out,
+                          [&](std::ostream& o) { write_calibration_skeleton_json(o, s); });
+  }
+  log.info("drew frame " + std::to_string(a.frame) + " at " + std::to_string(camera.scale) +
+           " pixels per metre");
+}
+
 SkeletonSequence sequence(std::vector<Skeleton> skeletons, double rate) {
   SkeletonSequence s;
   for (std::size_t i = 0; i < skeletons.size(); ++i) {
@@ -70,6 +103,8 @@ int run(const Args& a) {
   log.info(std::to_string(mocap.size()) + " frames of '" + (a.bvh.empty() ? a.motion.kind : a.bvh) +
            "'; " + std::to_string(sim.occluded) + " joint-frames inferred, " +
            std::to_string(sim.confused) + " frames with left and right swapped");
+  if (!a.silhouette.empty()) silhouette(a, mocap, log);
+  if (a.kinect_out.empty() && a.mocap_out.empty()) return 0;
   SkeletonSequence k = sequence(sim.skeletons, a.motion.rate);
   k.states = sim.states;
   const SkeletonSequence m = sequence(std::move(mocap), a.motion.rate);

@@ -151,7 +151,7 @@ TEST_CASE("morph renderer: larger depth is drawn in front", "[render]") {
   for (const double front : {0.0, 1.0}) {
     Eigen::VectorXd depth(2);
     depth << front, 1 - front;
-    const RgbaImage img = MorphRenderer(F, V, V, depth, o).render(V, 0);
+    const RgbaImage img = MorphRenderer(F, V, V, TriangleLayers{depth, {}, {}}, o).render(V, 0);
     // The colour is the depth: the triangle of depth 1 must be the one on top.
     CHECK(img.at(12, 12) == colormap(ColorScale::sequential, 1));
     CHECK(img.at(12, 12) != colormap(ColorScale::sequential, 0));

@@ -124,3 +124,63 @@ TEST_CASE("mls warp: too few points, collinear affine, mismatched counts are rej
   CHECK_THROWS_WITH(MlsWarp(dup, dup, {MlsVariant::similarity, 1}), Catch::Contains("coincide"));
   CHECK_THROWS_AS(MlsWarp(three, three, {MlsVariant::rigid, 0}), InvalidInput);
 }
+
+TEST_CASE("mls precomputed: node coefficients reproduce the exact warp for any targets", "[warp]") {
+  std::mt19937 rng(21);
+  const Points2 p = random_points(rng, 20);
+  Points2 nodes(60, 2);
+  nodes.topRows(40) = random_points(rng, 40, -20, 150);
+  nodes.bottomRows(20) = p;  // nodes on the control points themselves
+  for (MlsVariant variant : kVariants) {
+    for (double alpha : {1.0, 1.7}) {
+      const MlsOptions o{variant, alpha};
+      const MlsPrecomputed stored(p, nodes, o), recomputed(p, nodes, o, 0);
+      CHECK(stored.precomputed());
+      CHECK_FALSE(recomputed.precomputed());
+      for (int trial = 0; trial < 3; ++trial) {
+        Points2 q = p + random_points(rng, 20, -15, 15);
+        if (trial == 2) q = moved(p, 0.4, 1.0, 5, -3);
+        std::vector<double> a, b;
+        stored.map_nodes(q, a);
+        recomputed.map_nodes(q, b);
+        const MlsWarp exact(p, q, o);
+        for (Eigen::Index k = 0; k < nodes.rows(); ++k) {
+          const Eigen::Vector2d e = exact.map(nodes.row(k).transpose());
+          CHECK(std::abs(a[2 * k] - e.x()) < 1e-7);
+          CHECK(std::abs(a[2 * k + 1] - e.y()) < 1e-7);
+          CHECK(a[2 * k] == b[2 * k]);
+          CHECK(a[2 * k + 1] == b[2 * k + 1]);
+        }
+        for (Eigen::Index i = 0; i < 20; ++i) {  // exact on the controls
+          CHECK(a[2 * (40 + i)] == q(i, 0));
+          CHECK(a[2 * (40 + i) + 1] == q(i, 1));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("mls precomputed: unmoved controls map every node onto itself", "[warp]") {
+  std::mt19937 rng(22);
+  const Points2 p = random_points(rng, 12), nodes = random_points(rng, 50, -30, 160);
+  for (MlsVariant variant : kVariants) {
+    std::vector<double> f;
+    MlsPrecomputed(p, nodes, {variant, 1.0}).map_nodes(p, f);
+    for (Eigen::Index k = 0; k < nodes.rows(); ++k) {
+      CHECK(std::abs(f[2 * k] - nodes(k, 0)) < 1e-9);
+      CHECK(std::abs(f[2 * k + 1] - nodes(k, 1)) < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("mls precomputed: bad controls and targets are rejected", "[warp]") {
+  Points2 two(2, 2), three(3, 2), nodes(1, 2);
+  two << 1, 1, 5, 5;
+  three << 1, 1, 5, 5, 9, 2;
+  nodes << 3, 3;
+  CHECK_THROWS_WITH(MlsPrecomputed(two, nodes, {MlsVariant::affine, 1.0}),
+                    Catch::Contains("at least 3"));
+  std::vector<double> out;
+  CHECK_THROWS_WITH(MlsPrecomputed(two, nodes).map_nodes(three, out),
+                    Catch::Contains("counts must match"));
+}

@@ -129,3 +129,52 @@ TEST_CASE("warp morph: bad controls and sizes are rejected", "[warp]") {
   CHECK_THROWS_AS(WarpMorph(RgbaImage(), a, two, two), InvalidInput);
   CHECK_THROWS_AS(WarpMorph(a, a, two, two).render(0.5, 0, 10), InvalidInput);
 }
+
+TEST_CASE("warp morph: MLS frames are the same with and without precomputed coefficients",
+          "[warp]") {
+  const RgbaImage a = pattern(64, 48, 1), b = pattern(64, 48, 2);
+  Points2 S = controls(WarpMethod::mls), T = S;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 4);
+  for (Eigen::Index i = 0; i < T.rows(); ++i) T(i, 0) += n(rng), T(i, 1) += n(rng);
+  for (MlsVariant variant : {MlsVariant::affine, MlsVariant::similarity, MlsVariant::rigid}) {
+    WarpMorphOptions with, without;
+    with.mls.variant = without.mls.variant = variant;
+    without.precompute = false;
+    const WarpMorph m1(a, b, S, T, with), m2(a, b, S, T, without);
+    for (double t : {0.2, 0.7}) {
+      CHECK(max_difference(m1.render(t, 64, 48), m2.render(t, 64, 48), 0, 0, 64, 48) == 0);
+      CHECK(max_difference(m1.render(t, 32, 24), m2.render(t, 32, 24), 0, 0, 32, 24) == 0);
+    }
+  }
+}
+
+TEST_CASE("warp morph: MLS control points land on the frame controls", "[warp]") {
+  // A dot at each source control point must appear at the frame control point c(t): the
+  // backward map of the frame takes c_i(t) to the control point of each image.
+  RgbaImage a(64, 64, Rgba8{255, 255, 255, 255});
+  Points2 S(4, 2), T(4, 2);
+  S << 16, 16, 48, 16, 48, 48, 16, 48;
+  T << 20, 14, 46, 20, 44, 50, 12, 44;
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    a.set(static_cast<int>(S(i, 0)), static_cast<int>(S(i, 1)), {0, 0, 0, 255});
+  }
+  WarpMorphOptions o;
+  o.grid_step = 1;  // nodes on every pixel, so the control points are nodes
+  const WarpMorph moving(a, RgbaImage(64, 64, Rgba8{255, 255, 255, 255}), S, T, o);
+  const RgbaImage f = moving.render(0.0, 64, 64);
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    CHECK(f.at(static_cast<int>(S(i, 0)), static_cast<int>(S(i, 1))).r == 0);
+  }
+  // At t = 0.5 the frame controls are midpoints; with whole-pixel midpoints the dot is exact.
+  Points2 T2 = S;
+  T2.col(0).array() += 6;
+  T2(0, 1) += 4, T2(2, 1) -= 2;
+  const WarpMorph half(a, RgbaImage(64, 64, Rgba8{255, 255, 255, 255}), S, T2, o);
+  const RgbaImage h = half.render(0.5, 64, 64);
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    const Eigen::RowVector2d c = 0.5 * (S.row(i) + T2.row(i));
+    // the source contributes with weight 0.5 over a white target: 127 or 128
+    CHECK(h.at(static_cast<int>(c(0)), static_cast<int>(c(1))).r <= 128);
+  }
+}
