@@ -2,6 +2,8 @@
 #include "formats/json_gp_model.h"
 
 #include <cmath>
+#include <fstream>
+#include <iostream>
 #include <limits>
 
 #include "core/errors.h"
@@ -113,7 +115,12 @@ void write_gp_model_json(std::ostream& out, const PostureModel& model) {
 PostureModel read_gp_model_json(const std::string& path) {
   const std::string name = path == "-" ? "<stdin>" : path;
   const JsonChecker check(name);
-  const Json root = check.parse(read_text_file(path));
+  std::ifstream file;
+  if (path != "-") {
+    file.open(path, std::ios::binary);
+    if (!file) throw FormatError(name, "cannot open file");
+  }
+  const Json root = check.parse(path == "-" ? std::cin : file, kMaxGpModelJsonBytes);
   check.object(root, "");
   if (check.string(check.member(root, "", "type"), "type") != "posture_model") {
     check.fail("type", "expected \"posture_model\"");

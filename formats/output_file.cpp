@@ -86,13 +86,27 @@ void write_bytes_atomically(const std::string& path, const std::string& bytes) {
   });
 }
 
-std::string read_text_file(const std::string& path) {
-  if (path == "-") {
-    std::ostringstream text;
-    text << std::cin.rdbuf();
-    if (std::cin.bad()) throw FormatError("<stdin>", "cannot read standard input");
-    return text.str();
+namespace {
+
+// The whole stream, refused as soon as it passes max_bytes (so an endless input stops there).
+std::string read_bounded(std::istream& in, const std::string& name, std::size_t max_bytes) {
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    if (text.size() + static_cast<std::size_t>(in.gcount()) > max_bytes) {
+      throw FormatError(name, "file over the size limit of " + std::to_string(max_bytes >> 20) +
+                                  " MiB");
+    }
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
   }
+  if (in.bad()) throw FormatError(name, "read error: " + errno_text());
+  return text;
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  if (path == "-") return read_bounded(std::cin, "<stdin>", max_bytes);
   if (path.empty()) throw FormatError(path, "empty input file name");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -102,9 +116,7 @@ std::string read_text_file(const std::string& path) {
   if (status.type() == fs::file_type::directory) throw FormatError(path, "is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FormatError(path, "cannot open: " + errno_text());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FormatError(path, "read error: " + errno_text());
-  return text;
+  return read_bounded(in, path, max_bytes);
 }
 
 }  // namespace morphkit

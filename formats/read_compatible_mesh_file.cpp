@@ -11,7 +11,7 @@ namespace morphkit {
 
 CompatibleMesh read_compatible_mesh_file(const std::string& path, MeshProvenance* provenance) {
   const std::string name = path == "-" ? "<stdin>" : path;
-  std::istringstream in(read_text_file(path));
+  std::istringstream in(read_text_file(path, kMaxCompatibleMeshJsonBytes));
   CompatibleMesh mesh = read_compatible_mesh_json(in, name, provenance);
   const MeshValidity validity = check_compatible_mesh(mesh);
   if (!validity.ok) throw FormatError(name, "not a valid compatible mesh: " + validity.problem);

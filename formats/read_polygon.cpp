@@ -45,7 +45,7 @@ PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& opti
   const std::string ext = lowercase_extension(path);
   if (path == "-" || ext == ".json") {
     if (path != "-") check_file_size(path, kMaxPolygonJsonBytes);
-    std::istringstream text(read_text_file(path));
+    std::istringstream text(read_text_file(path, kMaxPolygonJsonBytes));
     PolygonInput input;
     input.polygon = read_polygon_json(text, path == "-" ? "<stdin>" : path);
     input.kind = "json";

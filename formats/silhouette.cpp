@@ -339,7 +339,7 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
 }
 
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options) {
-  const GreyImage image = decode_image(read_text_file(path), path);
+  const GreyImage image = decode_image(read_text_file(path, kMaxImageFileBytes), path);
   PolygonInput input;
   input.polygon = trace_silhouette(image, options, path);
   input.kind = "image";

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "formats/format_error.h"
 #include "formats/skeleton_csv_stream.h"
 
 namespace morphkit {
@@ -13,6 +14,10 @@ SkeletonSequence read_skeleton_csv(const std::string& path) {
   SkeletonSequence seq;
   SkeletonRow row;
   while (reader.next(&row)) {
+    if (seq.frames.size() >= kMaxSkeletonCsvRows) {
+      throw FormatError(path == "-" ? "<stdin>" : path,
+                        "more than " + std::to_string(kMaxSkeletonCsvRows) + " rows");
+    }
     seq.frames.push_back(row.frame);
     seq.times.push_back(row.time);
     seq.skeletons.push_back(row.skeleton);

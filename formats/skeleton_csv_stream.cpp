@@ -53,10 +53,20 @@ struct SkeletonCsvReader::Impl {
     throw FormatError(name, "line " + std::to_string(line) + ": " + problem);
   }
 
-  // The next non-empty line is not needed: empty lines only at the end are allowed.
+  // The next line (empty lines are allowed only at the end), at most kMaxSkeletonCsvLineBytes:
+  // read through the stream buffer so that an endless line is refused before it is held.
   bool read_line() {
-    if (!std::getline(*in, text)) return false;
+    text.clear();
+    std::streambuf* buf = in->rdbuf();
+    int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) return false;
     ++line;
+    for (; c != std::char_traits<char>::eof() && c != '\n'; c = buf->sbumpc()) {
+      if (text.size() >= kMaxSkeletonCsvLineBytes) {
+        fail("longer than " + std::to_string(kMaxSkeletonCsvLineBytes) + " bytes");
+      }
+      text.push_back(static_cast<char>(c));
+    }
     if (!text.empty() && text.back() == '\r') text.pop_back();
     return true;
   }

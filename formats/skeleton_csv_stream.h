@@ -25,7 +25,12 @@ struct SkeletonRow {
   JointReliabilities reliability;  ///< when the file has `_reliability` columns, else all 1
 };
 
-/// Reads a skeleton CSV one row at a time, validating as read_skeleton_csv() documents.
+/// Longest line a skeleton CSV may have (a row of 20 joints with states and reliabilities takes
+/// about 3 KB; a longer line, e.g. millions of columns, is refused before it is held).
+constexpr std::size_t kMaxSkeletonCsvLineBytes = std::size_t{64} << 10;
+
+/// Reads a skeleton CSV one row at a time, validating as read_skeleton_csv() documents, and
+/// refusing a line over kMaxSkeletonCsvLineBytes.
 /// With `allow_nan`, a coordinate written `nan` is accepted (the caller treats the joint as not
 /// tracked); infinities stay errors.
 class SkeletonCsvReader {

@@ -189,6 +189,17 @@ run posture-eval "CSV with 2 million columns" million_columns.csv "$P/walk_mocap
 run morph-render "mesh instead of frames" "$M" -o out/frames
 run morph-render "300 MB frames file" oversized_frames.json -o out/frames
 run morph-render "missing frames file" nope.json -o out/frames
+run morph-render "--color-by part without parts" "$D/morph-render/human_airplane_frames.json" --color-by part --sheet out/s.png
+Q=$D/pose-deform
+run pose-deform "no calibration skeleton" "$Q/mesh.json" --posture "$Q/reach.csv" -o out/posed.json
+run pose-deform "skeleton of another shape" "$Q/mesh.json" --skeleton "$Q/bad_skeleton_off_body.json" --posture "$Q/reach.csv" -o out/posed.json
+run pose-deform "joint outside the image" "$Q/mesh.json" --skeleton "$Q/bad_skeleton_outside_image.json" --posture "$Q/reach.csv" -o out/posed.json
+run pose-deform "joint missing" "$Q/mesh.json" --skeleton "$Q/bad_skeleton_missing_joint.json" --posture "$Q/reach.csv" -o out/posed.json
+run pose-deform "frame not in the CSV" "$Q/mesh.json" --skeleton "$Q/calibration.json" --posture "$Q/reach.csv" --frame 999 -o out/posed.json
+run pose-deform "no posture to fit the camera" "$Q/mesh.json" --skeleton "$Q/skeleton_no_posture.json" --posture "$Q/reach.csv" -o out/posed.json
+run pose-deform "already posed mesh" "$Q/posed_frame60.json" --skeleton "$Q/calibration.json" --posture "$Q/reach.csv" -o out/posed.json
+run pose-deform "CSV with 2 million columns" "$Q/mesh.json" --skeleton "$Q/calibration.json" --posture million_columns.csv -o out/posed.json
+run pose-deform "skeleton: a mesh file" "$Q/mesh.json" --skeleton "$Q/mesh.json" --posture "$Q/reach.csv" -o out/posed.json
 
 {
   echo "# Robustness: bad inputs and what each tool does with them"
@@ -208,6 +219,9 @@ run morph-render "missing frames file" nope.json -o out/frames
   echo "| morph-frames JSON | 256 MiB file | \`formats/json_morph_frames.h\` |"
   echo "| silhouette image | 256 MiB file; 32768 pixels a side, 2^26 (8192 x 8192) in all, checked from the PNG/GIF/BMP/PNM/JPEG header before decoding, after decoding for others | \`formats/silhouette.h\`, \`formats/read_polygon.h\` |"
   echo "| BVH | 500,000 frames in the file and after resampling; joints 256 deep; channels Xposition..Zrotation only | \`formats/bvh.cpp\` |"
+  echo "| skeleton CSV | 64 KiB a line (so millions of columns are refused before they are held); 1,000,000 rows where the whole file is held (posture-correct streams: no row limit) | \`formats/skeleton_csv_stream.h\`, \`formats/skeleton_csv.h\` |"
+  echo "| posture model JSON | 512 MiB file | \`formats/json_gp_model.h\` |"
+  echo "| calibration-skeleton JSON | 1 MiB file | \`formats/json_calibration_skeleton.h\` |"
   echo
   cat <<'MD'
 ## Output files
@@ -224,7 +238,8 @@ checks both for every tool (`ctest -L atomic`).
 `scripts/fuzz.sh [SECONDS]` runs the libFuzzer targets of `tests/fuzz/` (one per reader and one
 for the triangulation) from the seeds in `testdata/fuzz/`; it is not part of CI (the clang build
 alone takes longer than the rest of CI). `scripts/sanitize.sh` builds and runs the whole test
-suite with AddressSanitizer and UndefinedBehaviorSanitizer; `.ci/run` runs it.
+suite with AddressSanitizer and UndefinedBehaviorSanitizer; `.ci/run` runs it after the normal
+tests and demos, and prints how long each part took.
 
 MD
   echo "## Results ($cases runs, $failures marked)"

@@ -19,9 +19,11 @@ V swing(double angle) { return V(0, -std::cos(angle), -std::sin(angle)); }
 }  // namespace
 
 std::vector<Skeleton> procedural_motion(const ProceduralMotionOptions& o) {
-  const bool posing = o.kind == "calibrate" || o.kind == "reach";
+  const bool posing =
+      o.kind == "calibrate" || o.kind == "reach" || o.kind == "hide" || o.kind == "cross";
   if (o.kind != "walk" && o.kind != "wave" && o.kind != "turn" && !posing) {
-    throw InvalidInput("unknown motion '" + o.kind + "' (walk, wave, turn, calibrate, reach)");
+    throw InvalidInput("unknown motion '" + o.kind +
+                       "' (walk, wave, turn, calibrate, reach, hide, cross)");
   }
   if (!(o.seconds > 0) || !(o.rate > 0) || !(o.height > 0)) {
     throw InvalidInput("motion duration, rate and height must be positive");
@@ -37,9 +39,10 @@ std::vector<Skeleton> procedural_motion(const ProceduralMotionOptions& o) {
   for (int f = 0; f < frames; ++f) {
     const double t = f / o.rate, g = 2 * kPi * freq * t + phase;
     const bool walking = o.kind == "walk" || o.kind == "turn";
-    // calibrate and reach: arms held away from the body; reach brings the right hand in front of
-    // the belly and back (p: 0 at the side, 1 in front) every 4 seconds.
-    const double p = o.kind == "reach" ? 0.5 - 0.5 * std::cos(2 * kPi * t / 4.0) : 0.0;
+    // The posing motions hold the arms away from the body (calibrate); reach brings the right
+    // hand in front of the belly, hide the left hand behind the back, cross both forearms in
+    // front (the right one nearer), and back (p: 0 away, 1 there) every 4 seconds.
+    const double p = o.kind == "calibrate" ? 0.0 : 0.5 - 0.5 * std::cos(2 * kPi * t / 4.0);
     const double leg = walking ? stride * std::sin(g) : 0.05 * std::sin(0.3 * g);
     Skeleton b;  // body coordinates: x to the subject's right, y up, -z forward
     b.row(0) = V(0, 0.95 * s + (walking ? 0.02 * s * std::cos(2 * g) : 0), 0);
@@ -63,11 +66,14 @@ std::vector<Skeleton> procedural_motion(const ProceduralMotionOptions& o) {
         const double sway = 0.03 * std::sin(0.5 * g);
         upper = V(x * std::sin(0.6 + sway), -std::cos(0.6 + sway), 0);
         fore = V(x * std::sin(0.75 + sway), -std::cos(0.75 + sway), 0);
-        if (side == 1 && p > 0) {
-          // The hand ends across the belly, 0.2 m in front of it; the elbow bends about 70
-          // degrees in the picture plane, so that the inner elbow does not fold over.
-          upper = ((1 - p) * upper + p * V(0.05, -0.9, -0.4).normalized()).normalized();
-          fore = ((1 - p) * fore + p * V(-0.85, 0.05, -0.35).normalized()).normalized();
+        const bool moves = (o.kind == "reach" && side == 1) || (o.kind == "hide" && side == 0) ||
+                           o.kind == "cross";
+        if (moves && p > 0) {
+          // The hand ends across the belly, about 0.2 m in front of it (or behind the back for
+          // hide); the elbow bends about 90 degrees in the picture plane.
+          const double z = o.kind == "hide" ? 1 : o.kind == "cross" && side == 0 ? -0.4 : -1;
+          upper = ((1 - p) * upper + p * V(0.05 * x, -0.9, 0.4 * z).normalized()).normalized();
+          fore = ((1 - p) * fore + p * V(-0.85 * x, 0.05, 0.35 * z).normalized()).normalized();
         }
       }
       b.row(sh + 1) = b.row(sh) + 0.28 * s * upper;

@@ -13,7 +13,9 @@ struct ProceduralMotionOptions {
                               ///< in a circle, facing away half of the time), "calibrate" (standing,
                               ///< arms and legs held away from the body: a calibration pose),
                               ///< "reach" (calibrate, but the right hand moves in front of the
-                              ///< belly and back every 4 s: self-occlusion, thesis ch. 6)
+                              ///< belly and back every 4 s: self-occlusion, thesis ch. 6),
+                              ///< "hide" (the left hand behind the back), "cross" (both forearms
+                              ///< across the belly, the right one nearer the camera)
   double seconds = 10;        ///< duration
   double rate = 30;           ///< frames per second (Kinect v1)
   double height = 1.75;       ///< subject height in metres; bone lengths scale with it

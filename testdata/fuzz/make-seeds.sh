@@ -8,9 +8,12 @@ cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 bin="${MORPHKIT_BUILD_DIR:-build}/bin"
 f=testdata/fuzz
 for t in fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json fuzz_skeleton_csv \
-  fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation; do
+  fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json; do
   mkdir -p "$f/$t"
   rm -f "$f/$t"/seed_*
+done
+for s in testdata/pose-deform/{calibration,skeleton_no_posture,bad_skeleton_missing_joint}.json; do
+  cp "$s" "$f/fuzz_calibration_skeleton_json/seed_$(basename "$s")"
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -19,7 +22,8 @@ for p in testdata/polygons/*.json testdata/ct-triangulate/{bowtie,malformed,repe
   cp "$p" "$f/fuzz_polygon_json/seed_$(basename "$p")"
 done
 for m in testdata/arap-interp/{bad_degenerate,bad_flipped,bad_mismatched,rect_200,spiral_stick,square_fan,human_airplane}.json \
-  testdata/ct-refine/{flipped_triangle,index_out_of_range,not_a_disk,l_notched}.json; do
+  testdata/ct-refine/{flipped_triangle,index_out_of_range,not_a_disk,l_notched}.json \
+  testdata/pose-deform/posed_frame60.json; do
   cp "$m" "$f/fuzz_compatible_mesh_json/seed_$(basename "$(dirname "$m")")_$(basename "$m")"
 done
 "$bin/ct-triangulate" testdata/polygons/square.json testdata/polygons/hexagon.json \

@@ -46,6 +46,13 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   atomic_test(posture-sim mocap.csv --seconds 2 -k /dev/null -m @OUT@/mocap.csv)
   atomic_test(posture-train model.json --pair ${D}/posture/walk_kinect.csv
               ${D}/posture/walk_mocap.csv --regions 4 --samples 10 -o @OUT@/model.json)
+  atomic_test(morph-render sheet.png ${D}/morph-render/human_airplane_frames.json
+              --sheet @OUT@/sheet.png)
+  atomic_test(posture-eval error.png ${D}/posture/walk_kinect.csv ${D}/posture/walk_mocap.csv
+              --plot @OUT@/error.png)
+  atomic_test(pose-deform posed.json ${D}/pose-deform/mesh.json
+              --skeleton ${D}/pose-deform/calibration.json --posture ${D}/pose-deform/reach.csv
+              --frame 60 -o @OUT@/posed.json)
   if(EXISTS ${PROJECT_SOURCE_DIR}/testdata/posture/walk_model.json)
     atomic_test(posture-correct corrected.csv ${D}/posture/walk_model.json
                 ${D}/posture/walk_kinect.csv -o @OUT@/corrected.csv)

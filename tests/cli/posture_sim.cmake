@@ -7,7 +7,7 @@ cli_test(${ps} "deterministic for a seed"
 cli_test(${ps} "usage: no outputs" RC 2 ARGS --motion walk)
 cli_test(${ps} "usage: unknown motion" RC 2 ARGS --motion dance -k @OUT@/k.csv -m @OUT@/m.csv)
 cli_test(${ps} "calibrate: missing folder" RC 3 ARGS --calibrate @OUT@/no_such_dir STDERR_REGEX "no_such_dir")
-foreach(motion calibrate reach)
+foreach(motion calibrate reach hide cross)
   cli_test(${ps} "motion ${motion}"
     ARGS --motion ${motion} --seconds 2 -k @OUT@/k.csv -m @OUT@/m.csv FILES @OUT@/k.csv @OUT@/m.csv)
 endforeach()

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,13 +31,25 @@ namespace {
 
 constexpr int kSize = 256;
 
-// Whether point (x, y) is inside counter-clockwise triangle f of V (or on its edge).
-bool inside(const Points2& V, const Triangles& F, Eigen::Index f, double x, double y) {
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::RowVector2d a = V.row(F(f, k)), b = V.row(F(f, (k + 1) % 3));
-    if ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()) < 0) return false;
+// The alpha of each pixel (row-major) when only the triangles f with keep(part, depth) are
+// drawn at vertices V.
+template <class Keep>
+std::vector<std::uint8_t> coverage(const CompatibleMesh& posed, const Points2& V, double t,
+                                   Keep keep) {
+  std::vector<int> rows;
+  for (Eigen::Index f = 0; f < posed.triangles.rows(); ++f) {
+    if (keep(posed.layers.part[f], posed.layers.depth[f])) rows.push_back(static_cast<int>(f));
   }
-  return true;
+  std::vector<std::uint8_t> alpha(kSize * kSize, 0);
+  if (rows.empty()) return alpha;
+  Triangles F(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t k = 0; k < rows.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = posed.triangles.row(rows[k]);
+  RenderOptions o;
+  o.width = o.height = kSize;
+  o.view = {-0.5, -0.5, kSize - 0.5, kSize - 0.5};
+  const RgbaImage image = MorphRenderer(F, posed.source, posed.target, {}, o).render(V, t);
+  for (int i = 0; i < kSize * kSize; ++i) alpha[i] = image.pixels[4 * static_cast<std::size_t>(i) + 3];
+  return alpha;
 }
 
 struct OrderCheck {
@@ -45,8 +58,9 @@ struct OrderCheck {
   int frames_with_overlap = 0;
 };
 
-// Renders 9 frames of `posed` by part and compares the overlap pixels with `front`'s colour.
-OrderCheck check_order(const CompatibleMesh& posed, bool use_depth, int front) {
+// Renders 9 frames of `posed` by part and compares the pixels that parts `a` and `b` both cover
+// fully, and no part that could be in front of `front` touches, with `front`'s colour.
+OrderCheck check_order(const CompatibleMesh& posed, bool use_depth, int a, int b, int front) {
   const ArapInterpolator arap(posed);
   RenderOptions o;
   o.width = o.height = kSize;
@@ -57,49 +71,30 @@ OrderCheck check_order(const CompatibleMesh& posed, bool use_depth, int front) {
   if (!use_depth) layers.depth.resize(0);
   const MorphRenderer renderer(posed.triangles, posed.source, posed.target, layers, o);
   const Rgba8 expected = colormap(ColorScale::categorical, front);
+  double front_far = 1e300;
+  for (Eigen::Index f = 0; f < posed.triangles.rows(); ++f) {
+    if (posed.layers.part[f] == front) front_far = std::min(front_far, posed.layers.depth[f]);
+  }
   OrderCheck c;
   for (int i = 0; i <= 8; ++i) {
     const double t = i / 8.0;
     const Points2 V = arap.evaluate(t);
     const RgbaImage image = renderer.render(V, t);
-    // Pixel masks of the forearm, the torso and every other part (centres inside a triangle).
-    std::vector<char> arm(kSize * kSize, 0), torso(kSize * kSize, 0), other(kSize * kSize, 0);
-    for (Eigen::Index f = 0; f < posed.triangles.rows(); ++f) {
-      const int part = posed.layers.part[f];
-      std::vector<char>& mark = part == body_part::torso           ? torso
-                                : part == body_part::forearm_right ? arm
-                                                                   : other;
-      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-      for (int k = 0; k < 3; ++k) {
-        for (int d = 0; d < 2; ++d) {
-          lo[d] = std::min(lo[d], V(posed.triangles(f, k), d));
-          hi[d] = std::max(hi[d], V(posed.triangles(f, k), d));
-        }
-      }
-      for (int r = std::max(0, int(lo[1])); r <= std::min(kSize - 1, int(hi[1]) + 1); ++r) {
-        for (int col = std::max(0, int(lo[0])); col <= std::min(kSize - 1, int(hi[0]) + 1);
-             ++col) {
-          if (inside(V, posed.triangles, f, col, r)) mark[r * kSize + col] = 1;
-        }
-      }
-    }
-    // The overlap, shrunk by a pixel so that no anti-aliased edge pixel is judged: the pixel and
-    // its 8 neighbours in both the forearm and the torso, and none of them in another part.
-    const auto everywhere = [&](const std::vector<char>& m, int i, bool value) {
-      const int r = i / kSize, col = i % kSize;
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int rr = r + dr, cc = col + dc;
-          if (rr < 0 || cc < 0 || rr >= kSize || cc >= kSize) return false;
-          if ((m[rr * kSize + cc] != 0) != value) return false;
-        }
-      }
-      return true;
-    };
+    // Coverage of parts a and b, and of every other part that may be drawn over the front part
+    // (at least as near as its farthest triangle; parts behind it cannot hide it), each drawn
+    // alone with the renderer's own 4 x 4 samples: alpha 255 = every sample covered, 0 = none.
+    const std::vector<std::uint8_t> full_a = coverage(posed, V, t, [&](int p, double) {
+      return p == a;
+    });
+    const std::vector<std::uint8_t> full_b = coverage(posed, V, t, [&](int p, double) {
+      return p == b;
+    });
+    const std::vector<std::uint8_t> over = coverage(posed, V, t, [&](int p, double depth) {
+      return p != a && p != b && depth >= front_far;
+    });
     int here = 0;
     for (int i = 0; i < kSize * kSize; ++i) {
-      if (!everywhere(arm, i, true) || !everywhere(torso, i, true) || !everywhere(other, i, false))
-        continue;
+      if (full_a[i] != 255 || full_b[i] != 255 || over[i] != 0) continue;
       ++here;
       const Rgba8 seen = image.at(i % kSize, i / kSize);
       if (seen.r != expected.r || seen.g != expected.g || seen.b != expected.b) ++c.wrong;
@@ -160,8 +155,9 @@ TEST_CASE("occlusion order: the nearer body part is visible in every frame of th
   for (int j : {9, 10, 11}) behind(j, 2) += 0.5;
   const CompatibleMesh in_front = posed_mesh(reach), in_back = posed_mesh(behind);
 
-  const OrderCheck front = check_order(in_front, true, body_part::forearm_right);
-  const OrderCheck back = check_order(in_back, true, body_part::torso);
+  using namespace body_part;
+  const OrderCheck front = check_order(in_front, true, forearm_right, torso, forearm_right);
+  const OrderCheck back = check_order(in_back, true, forearm_right, torso, torso);
   INFO("front: " << front.overlap_pixels << " overlap pixels in " << front.frames_with_overlap
                  << " frames, " << front.wrong << " wrong; behind: " << back.overlap_pixels
                  << " in " << back.frames_with_overlap << " frames, " << back.wrong << " wrong");
@@ -173,8 +169,21 @@ TEST_CASE("occlusion order: the nearer body part is visible in every frame of th
 
   // Without depth the triangles are drawn in index order, the same for both postures, so at
   // least one of them shows the wrong part somewhere.
-  const OrderCheck front_flat = check_order(in_front, false, body_part::forearm_right);
-  const OrderCheck back_flat = check_order(in_back, false, body_part::torso);
+  const OrderCheck front_flat = check_order(in_front, false, forearm_right, torso, forearm_right);
+  const OrderCheck back_flat = check_order(in_back, false, forearm_right, torso, torso);
   INFO("without depth: " << front_flat.wrong << " and " << back_flat.wrong << " wrong pixels");
   CHECK(front_flat.wrong + back_flat.wrong > 0);
+
+  // posture-sim's other occlusions: the left hand behind the back, and the arms crossed.
+  for (const char* kind : {"hide", "cross"}) {
+    motion.kind = kind;
+    const CompatibleMesh posed = posed_mesh(procedural_motion(motion)[60]);
+    const bool hide = std::string(kind) == "hide";
+    const int a = hide ? forearm_left : forearm_right, b = hide ? torso : forearm_left;
+    const OrderCheck c = check_order(posed, true, a, b, hide ? torso : forearm_right);
+    INFO(kind << ": " << c.overlap_pixels << " overlap pixels in " << c.frames_with_overlap
+              << " frames, " << c.wrong << " wrong");
+    CHECK(c.overlap_pixels >= 20);
+    CHECK(c.wrong == 0);
+  }
 }

@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Resource limits and crash regressions of the readers (issue 10, docs/robustness.md): hostile
 // inputs are refused with a FormatError naming the limit, never by a crash or an exhausted memory.
+#include <filesystem>
+#include <fstream>
 #include <streambuf>
 #include <string>
 
 #include "formats/bvh.h"
 #include "formats/format_test_support.h"
+#include "formats/json_calibration_skeleton.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/json_morph_frames.h"
 #include "formats/json_polygon.h"
 #include "formats/read_polygon.h"
 #include "formats/silhouette.h"
+#include "formats/skeleton_csv.h"
 
 using namespace morphkit;
 using Catch::Matchers::Contains;
@@ -136,11 +140,27 @@ TEST_CASE("json polygon: more vertices than the limit are refused", "[formats]")
 
 TEST_CASE("json readers: an endless input stops at the size limit", "[formats]") {
   EndlessSpaces spaces;
-  std::istream a(&spaces), b(&spaces), c(&spaces);
+  std::istream a(&spaces), b(&spaces), c(&spaces), d(&spaces);
   CHECK_THAT(format_error_message([&] { read_polygon_json(a, "p.json"); }),
              Contains("size limit of 16 MiB"));
   CHECK_THAT(format_error_message([&] { read_compatible_mesh_json(b, "m.json"); }),
              Contains("size limit of 128 MiB"));
   CHECK_THAT(format_error_message([&] { read_morph_frames_json(c, "f.json"); }),
              Contains("size limit of 256 MiB"));
+  CHECK_THAT(format_error_message([&] { read_calibration_skeleton_json(d, "s.json"); }),
+             Contains("size limit of 1 MiB"));
+}
+
+TEST_CASE("skeleton csv: a line of a million columns is refused before it is held",
+          "[formats]") {
+  const std::string path = std::filesystem::temp_directory_path() / "morphkit_wide.csv";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "frame,time";
+    for (int i = 0; i < 1000000; ++i) out << ",HipCenter_x";
+    out << "\n0,0\n";
+  }
+  CHECK_THAT(format_error_message([&] { read_skeleton_csv(path); }),
+             Contains("morphkit_wide.csv: line 1: longer than 65536 bytes"));
+  std::filesystem::remove(path);
 }

@@ -89,7 +89,7 @@ Report make_report(const Args& a, const MorphFrames& morph, const RotationAssign
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   const std::string name = a.mesh == "-" ? "<stdin>" : a.mesh;
-  std::istringstream text(read_text_file(a.mesh));
+  std::istringstream text(read_text_file(a.mesh, kMaxCompatibleMeshJsonBytes));
   MeshProvenance provenance;
   const CompatibleMesh mesh = read_compatible_mesh_json(text, name, &provenance);
   const MeshValidity validity = check_compatible_mesh(mesh);

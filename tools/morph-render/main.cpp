@@ -50,7 +50,7 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   if (!a.warp.empty()) return run_warp(a, log);
   const std::string name = a.frames == "-" ? "<stdin>" : a.frames;
-  std::istringstream text(read_text_file(a.frames));
+  std::istringstream text(read_text_file(a.frames, kMaxMorphFramesJsonBytes));
   const MorphFrames m = read_morph_frames_json(text, name);
   if (m.frames.empty()) throw FormatError(name, "frames: no frame to render");
   const int n = static_cast<int>(m.frames.size());

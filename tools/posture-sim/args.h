@@ -33,7 +33,7 @@ struct Args {
 
 inline void add_args(CLI::App& app, Args& a) {
   app.add_option("--motion", a.motion.kind, "Procedural motion")
-      ->check(CLI::IsMember({"walk", "wave", "turn", "calibrate", "reach"}))
+      ->check(CLI::IsMember({"walk", "wave", "turn", "calibrate", "reach", "hide", "cross"}))
       ->capture_default_str();
   app.add_option("--seconds", a.motion.seconds, "Duration")
       ->check(CLI::Range(0.1, 3600.0))

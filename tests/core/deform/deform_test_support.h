@@ -3,7 +3,7 @@
 // Shared fixtures of the deform tests: a calibration figure in a 256 x 256 frame, a grid mesh
 // of its capsule silhouette (core tests link only core, so no contour tracing), a jittered
 // (thin-triangle) variant, a contour-only CDT of the grid mesh's boundary (core's cdt_polygon),
-// a triangle rasteriser and IoU.
+// a triangle rasteriser and IoU; forward kinematics of the joints and a random posture generator.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,6 +11,7 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -236,6 +237,65 @@ inline double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uin
     either += a[i] || b[i];
   }
   return either ? static_cast<double>(both) / static_cast<double>(either) : 0.0;
+}
+
+using Depth = Eigen::Matrix<double, kJointCount, 1>;
+
+inline Eigen::RowVector2d rotate(const Eigen::RowVector2d& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+// Forward kinematics in the image plane: bone j turns by local[j] (radians, accumulated down
+// the tree) and is scaled by length[j] (a stand-in for foreshortening).
+inline Joints2 pose(const Joints2& rest, const Depth& local, const Depth& length,
+                    Eigen::RowVector2d shift) {
+  Joints2 out;
+  Depth total = Depth::Zero();
+  out.row(0) = rest.row(0) + shift;
+  for (int j = 1; j < kJointCount; ++j) {
+    const int p = kJointParent[j];
+    total[j] = total[p] + local[j];
+    out.row(j) = out.row(p) + length[j] * rotate(rest.row(j) - rest.row(p), total[j]);
+  }
+  return out;
+}
+
+struct RandomPose {
+  Joints2 joints;
+  Depth depth;
+};
+
+// One random posture of `rest`, drawn from `rng` (the draw order fixes the poses a seed gives):
+// small torso turns, the head, elbows and knees bending in mirrored directions on the two sides,
+// bone lengths 0.8 to 1, depths in [-1, 1] and a shift of up to 10 px.
+inline RandomPose random_pose(std::mt19937& rng, const Joints2& rest) {
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  const double deg = 3.14159265358979323846 / 180;
+  Depth local = Depth::Zero(), length = Depth::Ones(), depth = Depth::Zero();
+  for (const char* torso :
+       {"Spine", "ShoulderCenter", "ShoulderLeft", "ShoulderRight", "HipLeft", "HipRight"}) {
+    local[joint_index(torso)] = uniform(-8, 8) * deg;
+  }
+  local[joint_index("Head")] = uniform(-20, 20) * deg;
+  // Left and right bend in mirrored directions, as elbows and knees do.
+  for (const auto& [side, sign] : {std::pair{"Left", 1.0}, {"Right", -1.0}}) {
+    const std::string s = side;
+    local[joint_index("Elbow" + s)] = uniform(-80, 60) * deg * sign;
+    local[joint_index("Wrist" + s)] = uniform(0, 140) * deg * sign;
+    local[joint_index("Hand" + s)] = uniform(-30, 30) * deg;
+    local[joint_index("Knee" + s)] = uniform(-35, 25) * deg * sign;
+    local[joint_index("Ankle" + s)] = uniform(0, 100) * deg * -sign;
+    local[joint_index("Foot" + s)] = uniform(-20, 20) * deg;
+  }
+  for (int j = 1; j < kJointCount; ++j) {
+    length[j] = uniform(0.8, 1.0);
+    depth[j] = uniform(-1, 1);
+  }
+  // Braced initialisation: the two shift draws are made left to right.
+  return {pose(rest, local, length, {uniform(-10, 10), uniform(-10, 10)}), depth};
 }
 
 }  // namespace morphkit::test

@@ -17,7 +17,9 @@ using namespace morphkit;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-using Depth = Eigen::Matrix<double, kJointCount, 1>;
+using test::Depth;
+using test::pose;
+using test::rotate;
 
 struct Fixture {
   Joints2 joints = test::calibration_joints();
@@ -28,26 +30,6 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f;
   return f;
-}
-
-Eigen::RowVector2d rotate(const Eigen::RowVector2d& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
-// Forward kinematics in the image plane: bone j turns by local[j] (radians, accumulated down
-// the tree) and is scaled by length[j] (a stand-in for foreshortening).
-Joints2 pose(const Joints2& rest, const Depth& local, const Depth& length,
-             Eigen::RowVector2d shift) {
-  Joints2 out;
-  Depth total = Depth::Zero();
-  out.row(0) = rest.row(0) + shift;
-  for (int j = 1; j < kJointCount; ++j) {
-    const int p = kJointParent[j];
-    total[j] = total[p] + local[j];
-    out.row(j) = out.row(p) + length[j] * rotate(rest.row(j) - rest.row(p), total[j]);
-  }
-  return out;
 }
 
 // The right forearm and hand turned about the elbow so that they cross the belly.
@@ -196,34 +178,10 @@ TEST_CASE("pose deformer: random poses never fold a part and rarely fold a joint
   const Fixture& fx = fixture();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   std::mt19937 rng(20261212);
-  auto uniform = [&](double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-  };
-  const double deg = kPi / 180;
   int worst = 0;
   double total = 0;
   for (int trial = 0; trial < 50; ++trial) {
-    Depth local = Depth::Zero(), length = Depth::Ones(), depth = Depth::Zero();
-    for (const char* torso :
-         {"Spine", "ShoulderCenter", "ShoulderLeft", "ShoulderRight", "HipLeft", "HipRight"}) {
-      local[joint_index(torso)] = uniform(-8, 8) * deg;
-    }
-    local[joint_index("Head")] = uniform(-20, 20) * deg;
-    // Left and right bend in mirrored directions, as elbows and knees do.
-    for (const auto& [side, sign] : {std::pair{"Left", 1.0}, {"Right", -1.0}}) {
-      const std::string s = side;
-      local[joint_index("Elbow" + s)] = uniform(-80, 60) * deg * sign;
-      local[joint_index("Wrist" + s)] = uniform(0, 140) * deg * sign;
-      local[joint_index("Hand" + s)] = uniform(-30, 30) * deg;
-      local[joint_index("Knee" + s)] = uniform(-35, 25) * deg * sign;
-      local[joint_index("Ankle" + s)] = uniform(0, 100) * deg * -sign;
-      local[joint_index("Foot" + s)] = uniform(-20, 20) * deg;
-    }
-    for (int j = 1; j < kJointCount; ++j) {
-      length[j] = uniform(0.8, 1.0);
-      depth[j] = uniform(-1, 1);
-    }
-    const Joints2 posed = pose(fx.joints, local, length, {uniform(-10, 10), uniform(-10, 10)});
+    const auto [posed, depth] = test::random_pose(rng, fx.joints);
     PoseDeformation d;
     REQUIRE_NOTHROW(d = deformer.deform(posed, depth));
     CHECK(d.inverted_inside_part == 0);

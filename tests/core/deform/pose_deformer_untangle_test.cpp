@@ -17,25 +17,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
-using Depth = Eigen::Matrix<double, kJointCount, 1>;
-
-Eigen::RowVector2d rotate(const Eigen::RowVector2d& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
-Joints2 pose(const Joints2& rest, const Depth& local, const Depth& length,
-             Eigen::RowVector2d shift) {
-  Joints2 out;
-  Depth total = Depth::Zero();
-  out.row(0) = rest.row(0) + shift;
-  for (int j = 1; j < kJointCount; ++j) {
-    const int p = kJointParent[j];
-    total[j] = total[p] + local[j];
-    out.row(j) = out.row(p) + length[j] * rotate(rest.row(j) - rest.row(p), total[j]);
-  }
-  return out;
-}
+using test::Depth;
+using test::pose;
+using test::rotate;
 
 double direction(const Joints2& J, const char* from, const char* to) {
   const Eigen::RowVector2d d = J.row(joint_index(to)) - J.row(joint_index(from));
@@ -112,32 +96,10 @@ std::vector<Posture> crease_postures(const Joints2& rest) {
 
 std::vector<Posture> random_postures(const Joints2& rest) {
   std::mt19937 rng(20261212);
-  auto uniform = [&](double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-  };
   std::vector<Posture> out;
   for (int trial = 0; trial < 50; ++trial) {
-    Depth local = Depth::Zero(), length = Depth::Ones(), depth = Depth::Zero();
-    for (const char* torso :
-         {"Spine", "ShoulderCenter", "ShoulderLeft", "ShoulderRight", "HipLeft", "HipRight"}) {
-      local[joint_index(torso)] = uniform(-8, 8) * kDeg;
-    }
-    local[joint_index("Head")] = uniform(-20, 20) * kDeg;
-    for (const auto& [side, sign] : {std::pair{"Left", 1.0}, {"Right", -1.0}}) {
-      const std::string s = side;
-      local[joint_index("Elbow" + s)] = uniform(-80, 60) * kDeg * sign;
-      local[joint_index("Wrist" + s)] = uniform(0, 140) * kDeg * sign;
-      local[joint_index("Hand" + s)] = uniform(-30, 30) * kDeg;
-      local[joint_index("Knee" + s)] = uniform(-35, 25) * kDeg * sign;
-      local[joint_index("Ankle" + s)] = uniform(0, 100) * kDeg * -sign;
-      local[joint_index("Foot" + s)] = uniform(-20, 20) * kDeg;
-    }
-    for (int j = 1; j < kJointCount; ++j) {
-      length[j] = uniform(0.8, 1.0);
-      depth[j] = uniform(-1, 1);
-    }
-    out.push_back({"random " + std::to_string(trial),
-                   pose(rest, local, length, {uniform(-10, 10), uniform(-10, 10)}), depth});
+    const test::RandomPose p = test::random_pose(rng, rest);
+    out.push_back({"random " + std::to_string(trial), p.joints, p.depth});
   }
   return out;
 }
@@ -218,6 +180,34 @@ void check_guarantees(const PoseDeformer& deformer, const test::GridMesh& mesh,
   CHECK(d.inverted <= d.inverted_before_untangle);
 }
 
+std::vector<Posture> crease_and_random_postures(const Joints2& rest) {
+  std::vector<Posture> all = crease_postures(rest);
+  for (const Posture& p : random_postures(rest)) all.push_back(p);
+  return all;
+}
+
+// Every posture of `postures(rest)` on every test mesh, deformed with `options`: the guarantees
+// hold and no triangle is left inverted. Returns the most triangles ARAP alone inverted in one
+// deformation (before untangling).
+int check_no_inverted_triangle(std::vector<Posture> (*postures)(const Joints2& rest),
+                               const PoseDeformOptions& options = {}) {
+  int before = 0;
+  for (const MeshCase& c : meshes()) {
+    const Joints2& rest = c.joints;
+    const PoseDeformer deformer(c.mesh.V, c.mesh.F, rest, options);
+    for (const Posture& p : postures(rest)) {
+      INFO(c.name << ", " << p.name);
+      const PoseDeformation d = deformer.deform(p.joints, p.depth);
+      INFO("inverted " << d.inverted_before_untangle << " -> " << d.inverted << " in "
+                       << d.untangle_rounds << " rounds, " << d.released_vertices << " released");
+      check_guarantees(deformer, c.mesh, d, rest, p.joints);
+      CHECK(d.inverted == 0);
+      before = std::max(before, d.inverted_before_untangle);
+    }
+  }
+  return before;
+}
+
 }  // namespace
 
 TEST_CASE("pose deformer untangling: the test meshes are coarse and thin", "[deform]") {
@@ -237,33 +227,11 @@ TEST_CASE("pose deformer untangling: the test meshes are coarse and thin", "[def
 }
 
 TEST_CASE("pose deformer untangling: closed creases leave no inverted triangle", "[deform]") {
-  for (const MeshCase& c : meshes()) {
-    const Joints2& rest = c.joints;
-    const PoseDeformer deformer(c.mesh.V, c.mesh.F, rest);
-    for (const Posture& p : crease_postures(rest)) {
-      INFO(c.name << ", " << p.name);
-      const PoseDeformation d = deformer.deform(p.joints, p.depth);
-      INFO("inverted " << d.inverted_before_untangle << " -> " << d.inverted << " in "
-                       << d.untangle_rounds << " rounds, " << d.released_vertices << " released");
-      check_guarantees(deformer, c.mesh, d, rest, p.joints);
-      CHECK(d.inverted == 0);
-    }
-  }
+  check_no_inverted_triangle(crease_postures);
 }
 
 TEST_CASE("pose deformer untangling: random poses leave no inverted triangle", "[deform]") {
-  for (const MeshCase& c : meshes()) {
-    const Joints2& rest = c.joints;
-    const PoseDeformer deformer(c.mesh.V, c.mesh.F, rest);
-    for (const Posture& p : random_postures(rest)) {
-      INFO(c.name << ", " << p.name);
-      const PoseDeformation d = deformer.deform(p.joints, p.depth);
-      INFO("inverted " << d.inverted_before_untangle << " -> " << d.inverted << " in "
-                       << d.untangle_rounds << " rounds, " << d.released_vertices << " released");
-      check_guarantees(deformer, c.mesh, d, rest, p.joints);
-      CHECK(d.inverted == 0);
-    }
-  }
+  check_no_inverted_triangle(random_postures);
 }
 
 TEST_CASE("pose deformer untangling: narrow blend bands fold every crease, and are untangled",
@@ -272,22 +240,7 @@ TEST_CASE("pose deformer untangling: narrow blend bands fold every crease, and a
   // sides of a bent joint overlap: ARAP alone inverts 5 to 75 triangles per pose here.
   PoseDeformOptions narrow;
   narrow.blend_width = 0.1;
-  int before = 0;
-  for (const MeshCase& c : meshes()) {
-    const Joints2& rest = c.joints;
-    const PoseDeformer deformer(c.mesh.V, c.mesh.F, rest, narrow);
-    std::vector<Posture> all = crease_postures(rest);
-    for (const Posture& p : random_postures(rest)) all.push_back(p);
-    for (const Posture& p : all) {
-      INFO(c.name << ", " << p.name);
-      const PoseDeformation d = deformer.deform(p.joints, p.depth);
-      INFO("inverted " << d.inverted_before_untangle << " -> " << d.inverted << " in "
-                       << d.untangle_rounds << " rounds, " << d.released_vertices << " released");
-      check_guarantees(deformer, c.mesh, d, rest, p.joints);
-      CHECK(d.inverted == 0);
-      before = std::max(before, d.inverted_before_untangle);
-    }
-  }
+  const int before = check_no_inverted_triangle(crease_and_random_postures, narrow);
   CHECK(before >= 20);  // the stress is real
 }
 
