@@ -28,6 +28,14 @@ cli_test(${pd} "given camera instead of a fitted one"
   ARGS ${P}/mesh.json --skeleton ${P}/skeleton_no_posture.json --posture ${P}/reach.csv
        --scale 120.6 --offset 127.5,102.8 --frame 60 -o @OUT@/posed.json
   CHECK1 mesh @OUT@/posed.json)
+cli_test(${pd} "pinhole camera, fitted and with a given focal length"
+  ARGS ${ok} --frame 60 --camera pinhole -o @OUT@/posed.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/posed.json
+  CHECK2 report @OUT@/report.json camera.model=\"pinhole\" camera.rms_residual inverted=0)
+cli_test(${pd} "pinhole camera with --focal"
+  ARGS ${ok} --frame 60 --camera pinhole --focal 380 --report @OUT@/report.json
+       -o @OUT@/posed.json
+  CHECK1 report @OUT@/report.json camera.scale=380)
 cli_test(${pd} "deterministic: identical bytes on a second run" ARGS ${ok} --frame 60
   REPEAT @STDOUT@)
 
