@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/posture/local_gp_mixture.h"
 
+#include <LBFGSB.h>
+
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <string>
 
 #include "core/errors.h"
+#include "core/posture/gp_kernel.h"
+#include "core/posture/gp_log_marginal_likelihood.h"
 #include "core/posture/kmeans.h"
 #include "core/posture/posture_budget.h"
 
@@ -23,7 +28,163 @@ LocalGpMixture::LocalGpMixture(std::vector<Region> regions, int nearest)
       throw InvalidInput("LocalGpMixture: regions differ in input or output dimension");
     }
   }
+  for (std::size_t q = 0; q < regions_.size(); ++q) refresh(q);
 }
+
+void LocalGpMixture::refresh(std::size_t q) {
+  mean_.resize(regions_.size());
+  ones_.resize(regions_.size());
+  const GaussianProcess& gp = regions_[q].gp;
+  mean_[q] = gp.targets().colwise().mean();
+  const auto L = gp.cholesky().triangularView<Eigen::Lower>();
+  ones_[q] = L.solve(Eigen::VectorXd::Ones(gp.inputs().rows()));
+  L.transpose().solveInPlace(ones_[q]);
+}
+
+// A GP with the constant prior mean m (the region's mean target): m + k^T K^-1 (Y - 1 m)
+// = k^T alpha + m (1 - k^T K^-1 1), with alpha = K^-1 Y as stored; the variance is eq. 5.9.
+void LocalGpMixture::predict_region(std::size_t q, const Eigen::RowVectorXd& x,
+                                    Eigen::RowVectorXd* mean, double* variance) const {
+  const GaussianProcess& gp = regions_[q].gp;
+  if (!region_mean_) {
+    gp.predict(x, mean, variance);
+    return;
+  }
+  const Eigen::RowVectorXd k = gp_kernel(x, gp.inputs(), gp.hyperparameters());
+  *mean = k * gp.alpha() + (1.0 - k.dot(ones_[q].transpose())) * mean_[q];
+  if (variance) {
+    const Eigen::VectorXd v =
+        gp.cholesky().triangularView<Eigen::Lower>().solve(k.transpose());
+    const GpHyperparameters& h = gp.hyperparameters();
+    *variance = std::max(h.theta0 + h.theta1 - v.squaredNorm(), 0.0);
+  }
+}
+
+namespace {
+
+// Fits the hyper-parameters to the targets minus their mean (the constant prior mean that
+// predict() uses), then factorises with the targets as given, so that the stored process (and
+// the model file) keeps the raw offsets and alpha = K^-1 Y.
+GaussianProcess fit_ard(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& Yq,
+                        const LocalGpMixtureOptions& options, GpFitStats* fit) {
+  if (!options.centre_targets) return GaussianProcess::fit(Xq, Yq, options.fit, fit);
+  const Eigen::MatrixXd centred = Yq.rowwise() - Yq.colwise().mean();
+  const GaussianProcess g = GaussianProcess::fit(Xq, centred, options.fit, fit);
+  return GaussianProcess(Xq, Yq, g.hyperparameters());
+}
+
+// Leave-one-out residuals in closed form (K^-1 of the noisy covariance; Rasmussen and Williams
+// eq. 5.12): r_i = [K^-1 (Y - mean)]_i / [K^-1]_ii, variance 1 / [K^-1]_ii. A sample whose
+// residual is more than z LOO standard deviations (root mean square over the outputs) is one the
+// rest of its region contradicts.
+std::vector<int> loo_inliers(const GaussianProcess& gp, double z) {
+  const Eigen::Index n = gp.inputs().rows();
+  const auto L = gp.cholesky().triangularView<Eigen::Lower>();
+  Eigen::MatrixXd Kinv = L.solve(Eigen::MatrixXd::Identity(n, n));
+  L.transpose().solveInPlace(Kinv);
+  const Eigen::MatrixXd centred = gp.targets().rowwise() - gp.targets().colwise().mean();
+  const Eigen::MatrixXd a = Kinv * centred;
+  std::vector<int> kept;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double z2 = a.row(i).squaredNorm() / Kinv(i, i) / a.cols();  // r^2 / var, per output
+    if (z2 <= z * z) kept.push_back(static_cast<int>(i));
+  }
+  if (kept.empty()) kept.push_back(0);
+  return kept;
+}
+
+// Eq. 5.5 with one length scale for every input dimension (W = w I): theta0, theta1, beta, w
+// by L-BFGS-B on the log parameters, the gradient of log w the sum of the ARD ones.
+// Why (scripts/eval-posture.sh data, spatial term only, eq. 5.23 error in cm on held-out seeds,
+// mean of walk 2/3, wave 2/3, turn 2/3): ARD per region 4.46 (kNN, k = 5, on the same samples
+// 4.14); ARD with centred targets and the robust fit 4.30; per region the lower-LOO of ARD and
+// isotropic 4.21; isotropic everywhere 4.06, with the robust fit 3.98. A region's own LOO error
+// prefers ARD: it fits the region, and the held-out motion is what it gets wrong. One ARD set
+// per joint shared by every region (fitted on 300 samples) was worse still: 4.74.
+GaussianProcess fit_isotropic(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& Yq,
+                              const LocalGpMixtureOptions& options, GpFitStats* stats) {
+  const Eigen::Index d = Xq.cols();
+  const Eigen::MatrixXd Yc = options.centre_targets
+                                 ? Eigen::MatrixXd(Yq.rowwise() - Yq.colwise().mean())
+                                 : Yq;
+  const double y_var = std::max(Yc.array().square().mean(), 1e-8);
+  const double x_var =
+      std::max((Xq.rowwise() - Xq.colwise().mean()).array().square().mean(), 1e-8);
+  Eigen::VectorXd p(4), lb(4), ub(4);
+  p << std::log(y_var), std::log(1e-6), std::log(10.0 / y_var), std::log(1.0 / (d * x_var));
+  lb << std::log(1e-10), std::log(1e-10), std::log(1.0), std::log(1e-4);
+  ub << std::log(10.0), std::log(10.0), std::log(1e8), std::log(1e6);
+  p = p.cwiseMax(lb).cwiseMin(ub);
+  const auto hyper = [&](const Eigen::VectorXd& q) {
+    GpHyperparameters h;
+    h.theta0 = std::exp(q[0]), h.theta1 = std::exp(q[1]), h.beta = std::exp(q[2]);
+    h.w = Eigen::VectorXd::Constant(d, std::exp(q[3]));
+    return h;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_p = p;
+  auto objective = [&](const Eigen::VectorXd& q, Eigen::VectorXd& grad) {
+    try {
+      Eigen::VectorXd g;
+      const double lml = gp_log_marginal_likelihood(Xq, Yc, hyper(q), &g);
+      if (!std::isfinite(lml) || !g.allFinite()) throw SolverError("non-finite");
+      grad.resize(4);
+      grad << -g[0], -g[1], -g[2], -g.tail(d).sum();
+      if (-lml < best) best = -lml, best_p = q;
+      return -lml;
+    } catch (const SolverError&) {
+      grad.setZero(4);
+      return std::numeric_limits<double>::max() / 4;
+    }
+  };
+  LBFGSpp::LBFGSBParam<double> param;
+  param.max_iterations = options.fit.max_iterations;
+  param.epsilon = options.fit.epsilon;
+  param.max_linesearch = 30;
+  LBFGSpp::LBFGSBSolver<double> solver(param);
+  double fx = 0;
+  int iterations = options.fit.max_iterations;
+  try {
+    iterations = solver.minimize(objective, p, fx, lb, ub);
+  } catch (const std::exception&) {
+    // the line search gave up: keep the best point seen
+  }
+  if (!std::isfinite(best)) throw SolverError("GP fit: no valid hyper-parameters found");
+  if (stats) stats->log_likelihood = -best, stats->iterations = iterations;
+  return GaussianProcess(Xq, Yq, hyper(best_p));
+}
+
+// Mean squared leave-one-out residual of the offsets about their mean (closed form, as above).
+double loo_error(const GaussianProcess& gp) {
+  const Eigen::Index n = gp.inputs().rows();
+  const auto L = gp.cholesky().triangularView<Eigen::Lower>();
+  Eigen::MatrixXd Kinv = L.solve(Eigen::MatrixXd::Identity(n, n));
+  L.transpose().solveInPlace(Kinv);
+  const Eigen::MatrixXd a = Kinv * (gp.targets().rowwise() - gp.targets().colwise().mean());
+  double e = 0;
+  for (Eigen::Index i = 0; i < n; ++i) e += a.row(i).squaredNorm() / (Kinv(i, i) * Kinv(i, i));
+  return e / n;
+}
+
+// The kernel of options.kernel; counts isotropic regions in *isotropic.
+GaussianProcess fit_region(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& Yq,
+                           const LocalGpMixtureOptions& options, GpFitStats* fit,
+                           int* isotropic) {
+  if (options.kernel == KernelWeights::kArd) return fit_ard(Xq, Yq, options, fit);
+  GaussianProcess g = fit_isotropic(Xq, Yq, options, fit);
+  if (options.kernel == KernelWeights::kLooChoice) {
+    GpFitStats ard_fit;
+    GaussianProcess a = fit_ard(Xq, Yq, options, &ard_fit);
+    if (loo_error(a) < loo_error(g)) {
+      if (fit) *fit = ard_fit;
+      return a;
+    }
+  }
+  ++*isotropic;
+  return g;
+}
+
+}  // namespace
 
 LocalGpMixture LocalGpMixture::train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
                                      const LocalGpMixtureOptions& options,
@@ -59,7 +220,20 @@ LocalGpMixture LocalGpMixture::train(const Eigen::MatrixXd& X, const Eigen::Matr
     for (std::size_t i = 0; i < idx.size(); ++i)
       Xq.row(i) = X.row(idx[i]), Yq.row(i) = Y.row(idx[i]);
     GpFitStats fit;
-    GaussianProcess gp = GaussianProcess::fit(Xq, Yq, options.fit, &fit);
+    int isotropic = 0;
+    GaussianProcess gp = fit_region(Xq, Yq, options, &fit, &isotropic);
+    if (options.outlier_z > 0 && options.regions > 1 && Xq.rows() > 3) {
+      const std::vector<int> kept = loo_inliers(gp, options.outlier_z);
+      if (kept.size() < static_cast<std::size_t>(Xq.rows())) {
+        s.outliers += static_cast<int>(Xq.rows() - kept.size());
+        Eigen::MatrixXd Xk(kept.size(), X.cols()), Yk(kept.size(), Y.cols());
+        for (std::size_t i = 0; i < kept.size(); ++i)
+          Xk.row(i) = Xq.row(kept[i]), Yk.row(i) = Yq.row(kept[i]);
+        Xq = std::move(Xk), Yq = std::move(Yk);
+        isotropic = 0;
+        gp = fit_region(Xq, Yq, options, &fit, &isotropic);
+      }
+    }
     if (options.budget_kl > 0) {
       const std::vector<int> kept = posture_budget(gp, options.budget_kl);
       s.pruned += static_cast<int>(idx.size() - kept.size());
@@ -70,6 +244,7 @@ LocalGpMixture LocalGpMixture::train(const Eigen::MatrixXd& X, const Eigen::Matr
         gp = GaussianProcess(std::move(Xk), std::move(Yk), gp.hyperparameters());
       }
     }
+    s.isotropic += isotropic;
     s.used += static_cast<int>(gp.inputs().rows());
     s.mean_log_likelihood += fit.log_likelihood / options.regions;
     s.iterations += fit.iterations;
@@ -95,10 +270,14 @@ std::vector<int> LocalGpMixture::nearest_regions(const Eigen::RowVectorXd& x,
   return order;
 }
 
-double LocalGpMixture::similarity(int q, const Eigen::RowVectorXd& x) const {
+double LocalGpMixture::log_similarity(int q, const Eigen::RowVectorXd& x) const {
   const Eigen::RowVectorXd diff = x - regions_.at(q).centre;
   const Eigen::VectorXd& w = regions_[q].gp.hyperparameters().w;
-  return std::exp(-0.5 * (diff.array().square() * w.transpose().array()).sum());
+  return -0.5 * (diff.array().square() * w.transpose().array()).sum();
+}
+
+double LocalGpMixture::similarity(int q, const Eigen::RowVectorXd& x) const {
+  return std::exp(log_similarity(q, x));
 }
 
 void LocalGpMixture::set_nearest(int nearest) {
@@ -119,17 +298,19 @@ int LocalGpMixture::append(const Eigen::RowVectorXd& x, const Eigen::RowVectorXd
   if (best_similarity <= new_region_below) {
     GaussianProcess gp(x, y, regions_[best].gp.hyperparameters());
     regions_.push_back(Region{x, std::move(gp)});
+    refresh(regions_.size() - 1);
     return static_cast<int>(regions_.size()) - 1;
   }
   Region& region = regions_[best];
   if (max_samples > 0 && region.gp.inputs().rows() >= max_samples) return -1;
   region.gp.append(x, y);
   region.centre = region.gp.inputs().colwise().mean();
+  refresh(best);
   return best;
 }
 
 void LocalGpMixture::predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean,
-                             double* variance) const {
+                             double* variance, double* noise) const {
   std::vector<double> d2;
   const std::vector<int> order = nearest_regions(x, &d2);
   const int l = static_cast<int>(order.size());
@@ -137,31 +318,38 @@ void LocalGpMixture::predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* me
   // scales claim inputs far from its data; weighting by the predictive variance fails the same way
   // (such a model is confident everywhere). scripts/eval-posture.sh, spatial term only, eq. 5.23
   // error in cm on held-out seeds of walk / wave / turn: eq. 5.10 weights 9.34 / 5.23 / 15.12,
-  // this rule 3.10 / 0.60 / 9.74.
+  // this rule 3.10 / 0.60 / 9.74 (ARD kernels); with the isotropic kernels 10.98 / 9.10 / 14.88
+  // against 2.12 / 0.40 / 9.23.
   const double d_min = std::max(d2[order[0]], 1e-12);
   std::vector<double> w(l);
   double total = 0;
-  for (int i = 0; i < l; ++i) {
-    w[i] = weights_ == MixtureWeights::kSimilarity
-               ? similarity(order[i], x)
-               : std::exp(-4.0 * (d2[order[i]] - d_min) / d_min);
-    total += w[i];
+  if (weights_ == MixtureWeights::kSimilarity) {
+    // Eq. 5.10 normalised over the L models (eqs. 5.11-5.12) in the log domain: the same ratios,
+    // without every similarity underflowing to 0 (then the weights would be uniform) when x is
+    // several length scales from every centre.
+    double top = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < l; ++i) top = std::max(top, w[i] = log_similarity(order[i], x));
+    for (int i = 0; i < l; ++i) total += w[i] = std::exp(w[i] - top);
+  } else {
+    for (int i = 0; i < l; ++i) total += w[i] = std::exp(-4.0 * (d2[order[i]] - d_min) / d_min);
   }
   if (!(total > 0)) std::fill(w.begin(), w.end(), 1.0), total = l;
   Eigen::RowVectorXd mu = Eigen::RowVectorXd::Zero(regions_[0].gp.targets().cols());
   Eigen::RowVectorXd second = mu, m;
-  double used = 0;
+  double used = 0, noise_sum = 0;
   for (int i = 0; i < l; ++i) {
     if (w[i] < 1e-9 * total) continue;  // no visible contribution: skip the O(S^2) prediction
     double v = 0;
-    regions_[order[i]].gp.predict(x, &m, variance ? &v : nullptr);
+    predict_region(order[i], x, &m, variance ? &v : nullptr);
     mu += w[i] * m;
+    noise_sum += w[i] / regions_[order[i]].gp.hyperparameters().beta;
     if (variance) second += w[i] * (m.array().square() + v).matrix();
     used += w[i];
   }
   total = used;
   mu /= total;
   if (mean) *mean = mu;
+  if (noise) *noise = noise_sum / total;
   if (variance) *variance = std::max((second / total - mu.array().square().matrix()).mean(), 0.0);
 }
 

@@ -10,6 +10,17 @@
 
 namespace morphkit {
 
+/// The ARD weights W of eq. 5.5 in each local model.
+enum class KernelWeights {
+  /// Default: one weight for every input dimension (W = w I), fitted with theta0, theta1, beta.
+  /// A region holds 10-50 samples of a 9-18 dimensional feature; its own ARD weights then make a
+  /// coordinate with little spread in the region decisive (length scales of 1 cm), which fits
+  /// the region and fails on held-out motion (local_gp_mixture.cpp gives the measurements).
+  kIsotropic,
+  kArd,        ///< one weight per input dimension (eq. 5.5 as written)
+  kLooChoice,  ///< per region, whichever of the two has the lower leave-one-out error
+};
+
 struct LocalGpMixtureOptions {
   int regions = 30;        ///< Q, k-means regions (thesis 5.2.2: 30); 1 with samples 0 = full GP
   int samples = 50;        ///< S, samples per local GP at most (those nearest the centre); 0 = all
@@ -17,6 +28,15 @@ struct LocalGpMixtureOptions {
   double budget_kl = 0;    ///< posture-budgeting KL threshold in nats (5.1.2); 0 keeps every sample
   std::uint64_t seed = 1;  ///< k-means++ seed
   GpFitOptions fit;        ///< per local model
+  KernelWeights kernel = KernelWeights::kIsotropic;
+  /// Fit the hyper-parameters to the region's targets minus their mean (the constant prior mean
+  /// of predict()); false fits the zero-mean GP of eq. 5.6 to the raw offsets.
+  bool centre_targets = true;
+  /// Robust fit of the local models (regions > 1): after a first fit, the samples whose
+  /// leave-one-out residual exceeds this many LOO standard deviations are dropped and the region
+  /// is fitted again once; 0 keeps every sample. A one-region (full) model keeps every sample,
+  /// since the baselines of posture-correct use it as the store of all training samples.
+  double outlier_z = 2.5;
 };
 
 /// How predict() weighs the L nearest local models.
@@ -34,6 +54,8 @@ struct LocalGpMixtureStats {
   int samples = 0;  ///< training samples given
   int used = 0;     ///< samples held by the local models after the S cap and budgeting
   int pruned = 0;   ///< samples removed by budgeting
+  int outliers = 0;  ///< samples removed by the robust fit (outlier_z)
+  int isotropic = 0;  ///< regions with the isotropic kernel
   double mean_log_likelihood = 0;  ///< eq. 5.6 per local model, averaged
   int iterations = 0;              ///< L-BFGS-B iterations, summed
 };
@@ -62,11 +84,15 @@ public:
                               LocalGpMixtureStats* stats = nullptr,
                               const std::function<void(double)>& progress = {});
 
-  /// Weighted mean (1 by m) and variance (mixture variance averaged over the outputs).
-  void predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean, double* variance) const;
+  /// Weighted mean (1 by m) and variance (mixture variance of the latent offsets averaged over
+  /// the outputs); `noise`, if given, gets the weighted mean of the models' noise variances
+  /// 1/beta, so that variance + noise is the predictive variance of an observed offset.
+  void predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean, double* variance,
+               double* noise = nullptr) const;
 
   /// Eq. 5.10 for region q: exp(-1/2 (x - C_q)^T W_q (x - C_q)), W_q its GP's ARD weights.
   double similarity(int q, const Eigen::RowVectorXd& x) const;
+  double log_similarity(int q, const Eigen::RowVectorXd& x) const;  ///< log of similarity()
 
   /// Incremental learning, thesis Algorithm 5.2: among the L nearest regions, the one with the
   /// highest similarity (eq. 5.10) gets (x, y) appended (GaussianProcess::append, O(S^2)) and its
@@ -79,6 +105,11 @@ public:
 
   void set_nearest(int nearest);  ///< @throws InvalidInput if nearest < 1
   void set_weights(MixtureWeights weights) { weights_ = weights; }
+  /// Prior mean of each local GP: by default the mean of its stored targets (a constant mean
+  /// function, so that an input far from a region's samples predicts the region's mean offset,
+  /// not 0); false gives the zero-mean GP of eq. 5.8 as stored.
+  void set_region_mean(bool on) { region_mean_ = on; }
+  bool region_mean() const { return region_mean_; }
 
   const std::vector<Region>& regions() const { return regions_; }
   int nearest() const { return nearest_; }
@@ -86,8 +117,14 @@ public:
 
 private:
   std::vector<int> nearest_regions(const Eigen::RowVectorXd& x, std::vector<double>* d2) const;
+  void refresh(std::size_t q);  ///< recomputes mean_[q] and ones_[q] from regions_[q]
+  void predict_region(std::size_t q, const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean,
+                      double* variance) const;
 
   std::vector<Region> regions_;
+  std::vector<Eigen::RowVectorXd> mean_;  ///< per region: the mean of its targets, 1 by m
+  std::vector<Eigen::VectorXd> ones_;     ///< per region: K^-1 1, n by 1
+  bool region_mean_ = true;
   int nearest_ = 3;
   MixtureWeights weights_ = MixtureWeights::kRelativeDistance;
 };

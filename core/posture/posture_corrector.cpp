@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/posture/posture_corrector.h"
 
+#include <algorithm>
 #include <climits>
 #include <string>
 
@@ -27,6 +28,21 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
     mixture.set_nearest(options_.nearest);
     mixture.set_weights(options_.mixture_weights);
   }
+  if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
+    throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
+  }
+  // The error of the Kinect joint itself, as the training set shows it: the mean squared offset
+  // mocap - Kinect per coordinate over the stored samples (at least 1 mm^2).
+  for (int j = 0; j < kJointCount; ++j) {
+    double sum = 0;
+    Eigen::Index count = 0;
+    for (const auto& r : model_.joints[j].regions()) {
+      sum += r.gp.targets().leftCols(3).squaredNorm();
+      count += r.gp.targets().rows();
+    }
+    observation_variance_[j] = std::max(count > 0 ? sum / (3.0 * count) : 0.0, 1e-6);
+  }
+  temporal_variance_ = observation_variance_;
   if (options_.spatial != SpatialPredictor::kGp) {
     const int k = options_.spatial == SpatialPredictor::kMeanOffset ? INT_MAX : options_.neighbours;
     for (const LocalGpMixture& mixture : model_.joints) {
@@ -110,9 +126,10 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   for (int j = 0; j < kJointCount; ++j) {
     const Eigen::RowVectorXd x = joint_features(X, j);
     Eigen::RowVectorXd mu;
-    double variance = 0;
-    if (options_.spatial == SpatialPredictor::kGp) {
-      model_.joints[j].predict(x, &mu, &variance);
+    double variance = 0, noise = 0;
+    const bool gp = options_.spatial == SpatialPredictor::kGp;
+    if (gp) {
+      model_.joints[j].predict(x, &mu, &variance, &noise);
     } else {
       mu = baselines_[j].predict(x);
     }
@@ -121,16 +138,43 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     e.has_temporal = temporal;
     e.temporal_offset = yt.row(j);
     e.reliability = out.reliability[j];
+    if (gp && options_.precision_weights) {
+      e.spatial_variance = std::max(variance + noise, 1e-10);
+      e.temporal_variance = std::max(temporal_variance_[j], 1e-10);
+      e.observation_variance = observation_variance_[j];
+      if (temporal) {
+        // The disagreement of the two predictions estimates s_T + s_S; the GP's own s_S is
+        // far too small on held-out motion (docs/man/posture-correct.md), so it is not
+        // subtracted: the temporal variance is an upper bound.
+        const double d = (e.temporal_offset - e.spatial_mean).squaredNorm() / 3;
+        const double a = temporal_seen_ ? options_.temporal_memory : 1.0;
+        temporal_variance_[j] = (1 - a) * temporal_variance_[j] + a * d;
+      }
+    }
     const Eigen::RowVector3d y = minimise_posture_energy(e, options_.weights);
     M.row(j) += y;
-    if (options_.incremental && options_.spatial == SpatialPredictor::kGp &&
+    // Confidence of the corrected offset: with precision weights, its posterior variance under
+    // all three terms, 1 / (w_S / s_S + w_T / s_T + w_R r^2 / s_O) with w_S + w_T + w_R taken
+    // as 1; with fixed weights, the spatial variance alone.
+    double confidence_variance = variance;
+    if (gp && options_.precision_weights) {
+      const PostureEnergyWeights& w = options_.weights;
+      const double sum = w.spatial + (temporal ? w.temporal : 0.0) + w.reliability;
+      const double precision =
+          (w.spatial / e.spatial_variance + (temporal ? w.temporal / e.temporal_variance : 0.0) +
+           w.reliability * e.reliability * e.reliability / e.observation_variance) /
+          std::max(sum, 1e-12);
+      confidence_variance = 1 / std::max(precision, 1e-300);
+    }
+    if (options_.incremental && gp &&
         out.reliability[j] >= options_.incremental_reliability &&
-        variance <= options_.incremental_variance &&
+        confidence_variance <= options_.incremental_variance &&
         model_.joints[j].append(x, y, options_.new_region_similarity,
                                 options_.max_region_samples) >= 0) {
       ++out.appended;
     }
   }
+  if (temporal) temporal_seen_ = true;
   if (out.appended > 0) model_.options.incremental = true;
   appended_ += out.appended;
   out.skeleton = t.invert(M);

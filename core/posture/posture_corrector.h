@@ -31,6 +31,14 @@ struct PostureCorrectorOptions {
   double incremental_variance = 1e-4;    ///< ... and at most this predictive variance, m^2
   double new_region_similarity = 1e-3;   ///< w_similar: below it a new local model starts
   int max_region_samples = 100;          ///< a local model takes no more samples past this
+  /// Weigh the terms of eq. 5.22 per joint by their precisions (posture_energy.h): the spatial
+  /// term by 1 / (GP predictive variance + noise), the temporal term by 1 / a running mean of
+  /// |y_T - mu|^2, the reliability term by r^2 / the mean squared training offset of the joint
+  /// (the error of a Kinect joint taken as it is). The weights w_S, w_T, w_R multiply these.
+  /// false: fixed weights, the terms as plain squared distances. Only with kGp (the baselines
+  /// have no variance); the baselines always use fixed weights.
+  bool precision_weights = true;
+  double temporal_memory = 0.1;  ///< the running mean's update rate per frame, (0, 1]
 };
 
 /// One corrected frame.
@@ -70,6 +78,9 @@ private:
   BoneLengths calibration_count_ = BoneLengths::Zero();
   std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space
   std::deque<Skeleton> corrected_;  // last two corrected frames, camera space
+  Reliability observation_variance_;  // per joint: mean squared training offset / 3, m^2
+  Reliability temporal_variance_;     // per joint: running mean of |y_T - mu|^2 / 3, m^2
+  bool temporal_seen_ = false;
   int frames_ = 0;
   int appended_ = 0;
 };

@@ -56,3 +56,13 @@ cli_test(${pc} "usage: two inputs from stdin" RC 2 ARGS - - STDERR_REGEX "stdin"
 cli_test(${pc} "usage: negative weight" RC 2 ARGS ${M} ${D}/walk_kinect.csv --w-temporal -1)
 cli_test(${pc} "unwritable -o" RC 4
   ARGS ${M} ${D}/walk_kinect.csv -o /nonexistent-dir/c.csv STDERR_REGEX "/nonexistent-dir/c\\.csv")
+
+# --- precision weights (the default) against fixed weights
+cli_test(${pc} "--fixed-weights is recorded in the report"
+  ARGS ${M} ${D}/walk_kinect.csv --fixed-weights -o @OUT@/c.csv --report @OUT@/r.json
+  CHECK1 report @OUT@/r.json options.precision_weights=false frames=60)
+cli_test(${pc} "precision weights by default"
+  ARGS ${M} ${D}/walk_kinect.csv -o @OUT@/c.csv --report @OUT@/r.json
+  CHECK1 report @OUT@/r.json options.precision_weights=true)
+cli_test(${pc} "usage: --temporal-memory out of range" RC 2
+  ARGS ${M} ${D}/walk_kinect.csv --temporal-memory 0)

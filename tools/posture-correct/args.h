@@ -22,6 +22,7 @@ struct Args {
   std::string save_model;         ///< --save-model: the updated model; "" writes none
   bool with_reliability = false;  ///< --with-reliability
   bool thesis_weights = false;    ///< --thesis-weights: eq. 5.10-5.13 mixture weights
+  bool fixed_weights = false;     ///< --fixed-weights: no per-joint precisions
   PostureCorrectorOptions corrector;
   int verbosity = 0;
 };
@@ -46,6 +47,12 @@ inline void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_option("--w-reliability", c.weights.reliability, "w_R, weight of the reliability term")
       ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_flag("--fixed-weights", a.fixed_weights,
+               "Weigh the terms by w_S, w_T, w_R alone, not by their per-joint precisions");
+  app.add_option("--temporal-memory", c.temporal_memory,
+                 "Update rate of the temporal term's running variance, per frame")
+      ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   app.add_option("--nearest", c.nearest, "L, local models combined per prediction")
       ->check(CLI::Range(1, 100000))
@@ -102,6 +109,7 @@ inline void add_args(CLI::App& app, Args& a) {
                                  "at most one of them can be - (stdout)");
     }
     if (a.thesis_weights) a.corrector.mixture_weights = MixtureWeights::kSimilarity;
+    if (a.fixed_weights) a.corrector.precision_weights = false;
   });
 }
 

@@ -77,6 +77,21 @@ TEST_CASE("posture corrector: lowers the camera-space error on unseen seeds", "[
   CHECK(s_only < 0.85 * baseline);
 }
 
+TEST_CASE("posture corrector: per-joint precisions beat the fixed weights", "[posture][energy]") {
+  const Pairs test = simulate(2, 5);
+  PostureCorrectorOptions precise, fixed;
+  fixed.precision_weights = false;
+  const double with_precisions = posture_error(correct_all(test, precise), test.mocap);
+  const double with_fixed = posture_error(correct_all(test, fixed), test.mocap);
+  PostureCorrectorOptions spatial;
+  spatial.weights = {1, 0, 0};
+  const double s_only = posture_error(correct_all(test, spatial), test.mocap);
+  WARN("eq. 5.23 error: S " << s_only << " m, S+T+R fixed weights " << with_fixed
+                            << " m, S+T+R precisions " << with_precisions << " m");
+  CHECK(with_precisions < with_fixed);
+  CHECK(with_precisions <= s_only * 1.01);
+}
+
 TEST_CASE("posture corrector: incremental learning appends and stays within 10% of offline",
           "[posture]") {
   const Pairs test = simulate(3, 5);
@@ -126,5 +141,8 @@ TEST_CASE("posture corrector: refuses a model of another skeleton and bad option
   CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
   o = {};
   o.weights.temporal = -1;
+  CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+  o = {};
+  o.temporal_memory = 0;
   CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
 }

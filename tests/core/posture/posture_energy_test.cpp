@@ -4,6 +4,7 @@
 #include "core/posture/posture_energy.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "core/errors.h"
 #include "core/posture/random.h"
@@ -40,6 +41,16 @@ TEST_CASE("posture energy: the closed form equals a numerical minimisation", "[p
     e.reliability = r.uniform();
     PostureEnergyWeights w;
     if (trial % 2) w = {r.uniform(0.1, 1), r.uniform(0, 1), r.uniform(0, 1)};
+    if (trial % 4 >= 2) {
+      // Per-joint precisions (PostureCorrectorOptions::precision_weights) over four decades,
+      // scaled so that they sum to 1 and plain gradient descent with step 0.4 stays stable.
+      e.spatial_variance = std::pow(10.0, r.uniform(-6, -2));
+      e.temporal_variance = std::pow(10.0, r.uniform(-6, -2));
+      e.observation_variance = std::pow(10.0, r.uniform(-6, -2));
+      const double sum = w.spatial / e.spatial_variance + w.temporal / e.temporal_variance +
+                         w.reliability / e.observation_variance;
+      e.spatial_variance *= sum, e.temporal_variance *= sum, e.observation_variance *= sum;
+    }
     const Eigen::RowVector3d exact = minimise_posture_energy(e, w);
     const Eigen::RowVector3d numeric = numerical_minimum(e, w);
     CHECK((exact - numeric).norm() < 1e-7);
@@ -67,4 +78,22 @@ TEST_CASE("posture energy: the terms act as the thesis describes", "[posture]") 
   CHECK(minimise_posture_energy(e, {0.6, 0.2, 0}).x() < 0.03);
   CHECK(minimise_posture_energy(e, {0, 0, 0}) == Eigen::RowVector3d::Zero());
   CHECK_THROWS_AS(minimise_posture_energy(e, {-1, 0, 0}), InvalidInput);
+}
+
+TEST_CASE("posture energy: precisions decide between the terms", "[posture][energy]") {
+  JointEnergy e;
+  e.spatial_mean = {0.03, 0, 0};
+  e.reliability = 1;
+  e.observation_variance = 1e-4;  // a reliable Kinect joint: 1 cm per coordinate
+  // A confident spatial prediction (1 mm) keeps almost its whole offset ...
+  e.spatial_variance = 1e-6;
+  CHECK(minimise_posture_energy(e, {0.6, 0.2, 0.2}).x() > 0.0299);
+  // ... an uncertain one (10 cm) gives way to the observation.
+  e.spatial_variance = 1e-2;
+  CHECK(minimise_posture_energy(e, {0.6, 0.2, 0.2}).x() < 0.001);
+  // The same balance with the fixed weights is 0.6 / 0.8 whatever the variances would say.
+  CHECK(minimise_posture_energy(JointEnergy{e.spatial_mean, false, {}, 1}, {0.6, 0.2, 0.2})
+            .isApprox(e.spatial_mean * 0.75));
+  e.spatial_variance = 0;
+  CHECK_THROWS_AS(minimise_posture_energy(e, {0.6, 0.2, 0.2}), InvalidInput);
 }
