@@ -29,4 +29,11 @@ JointCamera frame_posture(const Skeleton& posture, int width, int height, double
   return camera;
 }
 
+CapsuleFigure capsule_figure(const JointCamera& camera) {
+  CapsuleFigure figure;
+  figure.limb_radius = 0.05 * camera.scale;
+  figure.head_radius = 0.11 * camera.scale;
+  return figure;
+}
+
 }  // namespace morphkit

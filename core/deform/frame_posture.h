@@ -2,6 +2,7 @@
 #pragma once
 /// @file
 /// An orthographic camera that frames a posture in a picture (for generated silhouettes).
+#include "core/deform/capsule_silhouette.h"
 #include "core/deform/joint_camera.h"
 
 namespace morphkit {
@@ -13,5 +14,9 @@ namespace morphkit {
 ///   or single-point posture.
 JointCamera frame_posture(const Skeleton& posture, int width, int height, double pad = 0.15,
                           double fill = 0.9);
+
+/// The capsule figure of a person seen by `camera` (orthographic): limbs 5 cm and the head 11 cm
+/// in radius, in pixels at the camera's scale (posture-sim --silhouette).
+CapsuleFigure capsule_figure(const JointCamera& camera);
 
 }  // namespace morphkit

@@ -115,10 +115,9 @@ TEST_CASE("occlusion order: the nearer body part is visible in every frame of th
   motion.seconds = 0.2;
   const Skeleton calibration = procedural_motion(motion).front();
   const JointCamera camera = frame_posture(calibration, kSize, kSize);
-  CapsuleFigure figure;
-  figure.limb_radius = 0.05 * camera.scale, figure.head_radius = 0.11 * camera.scale;
   const Joints2 rest_joints = camera.project(calibration);
-  const SilhouetteMask mask = render_capsule_silhouette(rest_joints, kSize, kSize, figure);
+  const SilhouetteMask mask =
+      render_capsule_silhouette(rest_joints, kSize, kSize, capsule_figure(camera));
   const Points2 human =
       trace_silhouette(GreyImage{kSize, kSize, mask.pixels}, SilhouetteOptions{}, "calibration");
   const Points2 airplane =

@@ -62,9 +62,8 @@ void silhouette(const Args& a, const std::vector<Skeleton>& mocap, const Log& lo
   std::sscanf(a.image_size.c_str(), "%dx%d", &w, &h);
   const Skeleton& posture = mocap[static_cast<std::size_t>(a.frame)];
   const JointCamera camera = frame_posture(posture, w, h);
-  CapsuleFigure figure;  // limbs 5 cm and head 11 cm in radius, at the camera's scale
-  figure.limb_radius = 0.05 * camera.scale, figure.head_radius = 0.11 * camera.scale;
-  const SilhouetteMask mask = render_capsule_silhouette(camera.project(posture), w, h, figure);
+  const SilhouetteMask mask =
+      render_capsule_silhouette(camera.project(posture), w, h, capsule_figure(camera));
   RgbaImage image(w, h);
   for (int i = 0; i < w * h; ++i) {
     const std::uint8_t v = mask.pixels[static_cast<std::size_t>(i)];
