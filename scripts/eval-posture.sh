@@ -8,7 +8,8 @@
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
 # with the eq. 5.10 weights, and incremental; the full GP. Then a motion missing from the
 # database: trained on walk and wave only, turn corrected offline and incrementally.
-# Usage: scripts/eval-posture.sh [SECONDS]   (default 10; uses $MORPHKIT_BUILD_DIR, default
+# Usage: [EVAL_SEEDS="4 5"] scripts/eval-posture.sh [SECONDS]   (held-out seeds, default 2 3;
+# SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default
 # build/, as is; the full GP is trained with --max-iterations 20 to keep it to a few minutes;
 # about 10 minutes in all on 2 cores)
 set -euo pipefail
@@ -24,7 +25,7 @@ trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
 
 motions=(walk wave turn)
-seeds=(2 3)
+read -r -a seeds <<<"${EVAL_SEEDS:-2 3}"
 for m in "${motions[@]}"; do
   "$bin/posture-sim" --motion "$m" --seconds "$seconds" --seed 1 -k "train_$m.k.csv" -m "train_$m.m.csv"
   for s in "${seeds[@]}"; do

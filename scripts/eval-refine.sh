@@ -2,12 +2,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Evaluates ct-refine: triangulates (ct-triangulate) and refines (ct-refine) the polygon pairs of
 # testdata/polygons/corpus.txt and the Kimia-99 silhouette pairs of scripts/eval-triangulate.sh.
-# Usage: scripts/eval-refine.sh [-n VERTICES] [-a DEG] [-e EVERY] [-k] [-S] [DIR]
+# Usage: scripts/eval-refine.sh [-n VERTICES] [-a DEG] [-e EVERY] [-x "ARGS"] [-k] [-S] [DIR]
 #   DIR  folder with trainimageC_K.png (default ../shared/data/shapes/kimia99 from the repo root);
 #        when it is absent only the corpus is evaluated
 #   -n   silhouettes are resampled to this many boundary vertices (default 64)
 #   -a   ct-refine --min-angle (default 20)
 #   -e   evaluate only every EVERY-th Kimia-99 pair (default 1: all 352)
+#   -x   more ct-refine options, e.g. -x --no-remesh
 #   -k   keep the meshes and reports (printed at the end) instead of deleting them
 #   -S   skip scripts/setup.sh and use the tools already built
 # The targets are min(-a, corner limit of the mesh, compatible corner limit of the pair), as in
@@ -21,14 +22,16 @@ angle=20
 every=1
 keep=0
 setup=1
-while getopts "n:a:e:kSh" opt; do
+extra=()
+while getopts "n:a:e:x:kSh" opt; do
   case "$opt" in
     n) vertices="$OPTARG" ;;
     a) angle="$OPTARG" ;;
     e) every="$OPTARG" ;;
+    x) read -r -a extra <<<"$OPTARG" ;;
     k) keep=1 ;;
     S) setup=0 ;;
-    *) sed -n '3,15p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    *) sed -n '3,16p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -94,7 +97,7 @@ for entry in "${inputs[@]}"; do
     --report "$work/$name.tri.json" 2>"$work/$name.err"
   rc=$?
   if ((rc == 0)); then
-    "$refine" "$work/$name.mesh.json" --min-angle "$angle" -o "$work/$name.refined.json" \
+    "$refine" "$work/$name.mesh.json" --min-angle "$angle" "${extra[@]}" -o "$work/$name.refined.json" \
       --report "$work/$name.ref.json" 2>"$work/$name.err"
     rc=$?
   fi
@@ -132,12 +135,13 @@ for name, tri, ref in rows:
     got = (ref["source"]["min_angle"], ref["target"]["min_angle"])
     ok = ref["target_met"]
     # The limits: each mesh's own corner limit, capped by the pair's compatible corner limit.
-    low = any(g < min(10.0, l, compat) - 1e-9 for g, l in zip(got, lim))
+    # Reached within 0.001 degrees, as ct-refine's target_met (ct-refine(1)).
+    low = any(g < min(10.0, l, compat) - 1e-3 for g, l in zip(got, lim))
     reached += ok
     below10 += low
     # The same with the per-mesh corner limits alone (the compatible limit ignored).
-    reached_mesh += all(g >= min(target, l) - 1e-9 for g, l in zip(got, lim))
-    below10_mesh += any(g < min(10.0, l) - 1e-9 for g, l in zip(got, lim))
+    reached_mesh += all(g >= min(target, l) - 1e-3 for g, l in zip(got, lim))
+    below10_mesh += any(g < min(10.0, l) - 1e-3 for g, l in zip(got, lim))
     print(f"{name:<26} {'yes':<5} {tri['steiner_points']:>4} -> {ref['steiner_points']:>4} "
           f"{tri['source']['min_angle']:>5.1f} -> {got[0]:>4.1f} {tri['target']['min_angle']:>5.1f} -> "
           f"{got[1]:>4.1f} {lim[0]:>6.1f}/{lim[1]:<6.1f} {compat:>6.1f} {'yes' if ok else 'no':<7} "

@@ -36,7 +36,10 @@ KinectSimulation simulate_kinect(const std::vector<Skeleton>& mocap,
     Skeleton k = mocap[f];
     JointStates state = JointStates::Constant(2);
     if (o.left_right_confusion && facing_away(k)) {
-      for (auto [l, r] : kLeftRight) k.row(l).swap(k.row(r));
+      for (auto [l, r] : kLeftRight) {
+        k.row(l).swap(k.row(r));
+        if (o.confusion_inferred) state[l] = state[r] = 1;
+      }
       ++out.confused;
     }
     // A sinusoid of amplitude sqrt(2) * drift has standard deviation `drift`.
@@ -56,11 +59,14 @@ KinectSimulation simulate_kinect(const std::vector<Skeleton>& mocap,
                           p.y() < top && p.y() > bottom && j != 0 && j != 1 && j != 2;
       if (behind) {
         state[j] = 1;
-        ++out.occluded;
         p.z() = spine.z() - o.occlusion_bias;
       }
+      if (state[j] == 1) ++out.occluded;
       p -= o.surface_bias * p.normalized();
-      for (int c = 0; c < 3; ++c) p[c] += o.jitter * (behind ? 3 : 1) * random.normal();
+      const double noise = state[j] == 2           ? o.jitter
+                           : o.inferred_jitter > 0 ? o.inferred_jitter
+                                                   : 3 * o.jitter;
+      for (int c = 0; c < 3; ++c) p[c] += noise * random.normal();
       k.row(j) = p;
     }
     out.skeletons.push_back(k);

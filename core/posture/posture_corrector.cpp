@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/posture/joint_features.h"
@@ -31,16 +33,25 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
     throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
   }
-  // The error of the Kinect joint itself, as the training set shows it: the mean squared offset
-  // mocap - Kinect per coordinate over the stored samples (at least 1 mm^2).
+  // The error of a reliable Kinect joint taken as it is, as the training set shows it. The
+  // stored offsets mocap - Kinect mix tracked joints with inferred ones (occluded, or swapped
+  // when facing away), whose errors are many times larger; the mean square would be theirs. The
+  // median of |y|^2 is the tracked joints': for y ~ N(0, s I_3), |y|^2 / s is chi-square with
+  // 3 degrees of freedom, median 2.366, so s_O = median |y|^2 / 2.366 (at least 1 mm^2).
   for (int j = 0; j < kJointCount; ++j) {
-    double sum = 0;
-    Eigen::Index count = 0;
+    std::vector<double> squared;
     for (const auto& r : model_.joints[j].regions()) {
-      sum += r.gp.targets().leftCols(3).squaredNorm();
-      count += r.gp.targets().rows();
+      const Eigen::MatrixXd& y = r.gp.targets();
+      for (Eigen::Index i = 0; i < y.rows(); ++i)
+        squared.push_back(y.row(i).head<3>().squaredNorm());
     }
-    observation_variance_[j] = std::max(count > 0 ? sum / (3.0 * count) : 0.0, 1e-6);
+    double median = 0;
+    if (!squared.empty()) {
+      const auto mid = squared.begin() + static_cast<std::ptrdiff_t>(squared.size() / 2);
+      std::nth_element(squared.begin(), mid, squared.end());
+      median = *mid;
+    }
+    observation_variance_[j] = std::max(median / 2.366, 1e-6);
   }
   temporal_variance_ = observation_variance_;
   if (options_.spatial != SpatialPredictor::kGp) {

@@ -8,14 +8,16 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/refinement/compatible_remesh.h"
 #include "core/refinement/refinement_mesh.h"
 
 namespace morphkit {
 namespace {
 
-// A mesh reaches its target when its smallest angle is within this of it (degrees): the corner
-// limit is computed from the same triangle corners, so only rounding separates them.
-constexpr double kReachedSlack = 1e-9;
+// A mesh reaches its target when its smallest angle is within this of it (degrees). Where the
+// target is a (compatible) corner limit, reaching it exactly would take an exact split of the
+// corner, which smoothing only approaches.
+constexpr double kReachedSlack = 1e-3;
 // Rounds without a new best mesh before the refinement gives up ("no operation improves").
 constexpr int kPatience = 80;
 // Steps along a longest-edge propagation path before splitting where it stands.
@@ -62,8 +64,8 @@ std::pair<int, int> longest_edge(const RefinementMesh& m, int side, int t) {
 
 class Refiner {
 public:
-  Refiner(const CompatibleMesh& input, const CompatibleRefinementOptions& o)
-      : options_(o), mesh_(input) {
+  Refiner(const CompatibleMesh& input, const CompatibleRefinementOptions& o, bool remesh)
+      : options_(o), mesh_(input), remesh_(remesh) {
     result_.compatible_corner_limit = mesh_.compatible_corner_limit();
     for (int side = 0; side < 2; ++side) {
       result_.corner_limit[side] = mesh_.corner_limit(side);
@@ -82,6 +84,17 @@ public:
   CompatibleRefinementResult run() {
     RefinementMesh best = mesh_;
     Score best_score = score();
+    if (remesh_) {
+      CompatibleRemeshOptions ro;
+      ro.keep_boundary = options_.keep_boundary;
+      ro.max_vertices = mesh_.num_vertices() - mesh_.num_steiner() + steiner_budget_;
+      const CompatibleRemeshResult r = remesh_compatible(mesh_, ro);
+      result_.splits += r.splits;
+      result_.boundary_splits += r.boundary_splits;
+      result_.collapses += r.collapses;
+      result_.flips += r.flips;
+      result_.moves += r.moves;
+    }
     result_.flips += mesh_.flip_all();
     result_.moves += mesh_.smooth_all();
     result_.flips += mesh_.flip_all();
@@ -132,9 +145,14 @@ public:
       }
     }
     result_.target_met = best_score.edges_ok && best_score.worst >= 1.0;
+    result_.remeshed = remesh_;
     result_.mesh = best.mesh();
+    score_ = best_score;
     return result_;
   }
+
+  /// The score of the mesh run() returned.
+  Score best_score() const { return score_; }
 
 private:
   bool splittable(int a, int b) const {
@@ -187,6 +205,10 @@ private:
   }
 
   int split(int a, int b) {
+    // Midpoints toward a sharp corner could go on halving its edges forever (and far below the
+    // precision at which its angle is known): edges that short are left alone.
+    for (int side = 0; side < 2; ++side)
+      if (edge_length(mesh_, side, a, b) < 2.0 * mesh_.min_spacing(side)) return -1;
     const bool boundary = mesh_.edge_triangles(a, b)[0] < 0 || mesh_.edge_triangles(a, b)[1] < 0;
     const int v = mesh_.split_edge(a, b);
     if (v >= 0) {
@@ -255,6 +277,8 @@ private:
 
   CompatibleRefinementOptions options_;
   RefinementMesh mesh_;
+  bool remesh_ = false;
+  Score score_;
   CompatibleRefinementResult result_;
   double floor_[2] = {0.0, 0.0};
   std::vector<int> born_;  // per vertex, the round that inserted it (0: before the rounds)
@@ -270,7 +294,20 @@ CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
   if (options.max_steiner < 0) throw InvalidInput("max_steiner must not be negative");
   if (!(options.max_edge >= 0.0)) throw InvalidInput("max_edge must not be negative");
   if (options.max_iterations < 0) throw InvalidInput("max_iterations must not be negative");
-  return Refiner(mesh, options).run();
+  Refiner local(mesh, options, false);
+  CompatibleRefinementResult result = local.run();
+  if (result.target_met || !options.remesh) return result;
+  CompatibleRefinementOptions second = options;
+  if (options.progress) {
+    const double floor = std::clamp(local.best_score().worst, 0.0, 1.0);
+    second.progress = [&options, floor](double p) { options.progress(std::max(p, floor)); };
+  }
+  Refiner remeshing(mesh, second, true);
+  CompatibleRefinementResult other = remeshing.run();
+  const Score a = remeshing.best_score(), b = local.best_score();
+  const bool tie = !(a > b) && !(b > a);
+  if (a > b || (tie && other.mesh.source.rows() < result.mesh.source.rows())) return other;
+  return result;
 }
 
 }  // namespace morphkit

@@ -19,10 +19,15 @@ struct CompatibleRefinementOptions {
   int max_steiner = 5000;
   /// Edges longer than this in either mesh (mesh units) are split first; 0 = no limit. Default 0.
   double max_edge = 0.0;
-  /// Most refinement rounds (one insertion, then local flips and smoothing each). Default 5000.
+  /// Most refinement rounds (one insertion, then local flips and smoothing each), per run (the
+  /// run after remeshing has its own). Default 5000.
   int max_iterations = 5000;
   /// Never split boundary edges (the boundary keeps exactly its vertices). Default false.
   bool keep_boundary = false;
+  /// When the local operations alone miss the target, run again from a compatible isotropic
+  /// remeshing (remesh_compatible()) of the input and keep the better of the two results.
+  /// Default true.
+  bool remesh = true;
   /// Optional progress callback, fraction in [0, 1].
   std::function<void(double)> progress;
 };
@@ -37,6 +42,7 @@ struct CompatibleRefinementResult {
   double corner_limit[2]{};   ///< per mesh: smallest boundary corner angle, degrees
   double compatible_corner_limit = 0.0;  ///< of the pair, degrees (RefinementMesh)
   bool target_met = false;    ///< both meshes reach their target angle (and max_edge holds)
+  bool remeshed = false;      ///< the result comes from the run that started with remeshing
   int flips = 0;              ///< edge flips applied
   int splits = 0;             ///< edge midpoints inserted (interior and boundary)
   int boundary_splits = 0;    ///< of which on boundary edges
@@ -45,6 +51,7 @@ struct CompatibleRefinementResult {
   int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
   int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)
   int iterations = 0;         ///< refinement rounds run
+  // (The counts are those of the run that gave the result.)
 };
 
 /// Refines both meshes of a compatible pair together (thesis 3.4, after Surazhsky-Gotsman 2004):
@@ -55,7 +62,10 @@ struct CompatibleRefinementResult {
 /// unless keep_boundary) or, for a boundary edge under keep_boundary, insert its centroid, or
 /// remove one of its Steiner vertices by edge contraction when that raises the angles around it,
 /// followed by local flips and smoothing. The best mesh seen (by the worse of the two meshes'
-/// angle-to-target ratios, then their sum) is returned.
+/// angle-to-target ratios, then their sum) is returned. If that misses the target and
+/// `remesh` is set, the same runs again from remesh_compatible() of the input (a connectivity
+/// made for both meshes at once), and the better result is returned (on a tie, the one with
+/// fewer Steiner points).
 /// Every 20 rounds every vertex is smoothed (two sweeps) and every edge flipped, and the mesh
 /// further below its target may also be re-placed whole by the mean
 /// value coordinates of the other (thesis 3.3.2), kept only if valid and better.

@@ -48,6 +48,33 @@ bool positive(const Vec2& a, const Vec2& b, const Vec2& c) {
   return orient2(a, b, c) > 1e-12 * scale;
 }
 
+// The squared mean-ratio shape measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) of a
+// counter-clockwise triangle: 4 when equilateral, infinite when degenerate or clockwise.
+double shape_energy(const Vec2& a, const Vec2& b, const Vec2& c) {
+  if (!positive(a, b, c)) return HUGE_VAL;
+  const double e = ((b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm()) /
+                   (std::sqrt(3.0) * orient2(a, b, c));
+  return e * e;
+}
+
+// Up to `rounds` steps from `best` along the central-difference gradient of f (step h), up
+// (sign +1) or down (sign -1): each from `step` halving down to `min_step`, the first point
+// that try_point() accepts (try_point() updates `best`); stops when no step is accepted.
+template <class F, class Try>
+void follow_gradient(const F& f, const Try& try_point, const Vec2& best, double sign, int rounds,
+                     double h, double step, double min_step) {
+  for (int round = 0; round < rounds; ++round) {
+    const Vec2 g(f(best + Vec2(h, 0)) - f(best - Vec2(h, 0)),
+                 f(best + Vec2(0, h)) - f(best - Vec2(0, h)));
+    if (!(g.norm() > 0.0) || !std::isfinite(g.norm())) return;
+    const Vec2 dir = sign * g.normalized();
+    bool stepped = false;
+    for (double s = step; s > min_step && !stepped; s *= 0.5)
+      stepped = try_point(Vec2(best + s * dir));
+    if (!stepped) return;
+  }
+}
+
 }  // namespace
 
 RefinementMesh::RefinementMesh(const CompatibleMesh& mesh) {
@@ -65,6 +92,12 @@ RefinementMesh::RefinementMesh(const CompatibleMesh& mesh) {
   on_boundary_.assign(nv, 0);
   for (const int v : boundary_) on_boundary_[v] = 1;
   num_input_ = mesh.num_input_vertices;
+  for (int side = 0; side < 2; ++side) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < boundary_.size(); ++i)
+      sum += (pos_[side][boundary_[i]] - pos_[side][boundary_[(i + 1) % boundary_.size()]]).norm();
+    min_spacing_[side] = 1e-4 * sum / static_cast<double>(boundary_.size());
+  }
 }
 
 CompatibleMesh RefinementMesh::mesh() const {
@@ -411,7 +444,11 @@ bool RefinementMesh::smooth_side(int side, int v) {
     const double s0 = (P[v] - a).dot(b - a) / len2;
     for (const double ds : {0.5 - s0, 0.1, -0.1, 0.04, -0.04, 0.01, -0.01}) {
       const double s = s0 + ds;
-      if (s > 0.05 && s < 0.95) try_point(a + s * (b - a));
+      // Angles do not see size: without the spacing floor a point could creep, sweep after
+      // sweep, into a sharp corner.
+      const double len = std::sqrt(len2);
+      const bool spaced = s * len >= min_spacing_[side] && (1.0 - s) * len >= min_spacing_[side];
+      if (s > 0.05 && s < 0.95 && spaced) try_point(a + s * (b - a));
     }
     if (moved) P[v] = best;
     return moved;
@@ -456,16 +493,9 @@ bool RefinementMesh::smooth_side(int side, int v) {
     return m;
   };
   const bool climb = *std::min_element(best_angles.begin(), best_angles.end()) < goal_[side];
-  for (int round = 0; climb && round < 4; ++round) {
-    const double h = 1e-7 * shortest;
-    const Vec2 g((smallest(best + Vec2(h, 0)) - smallest(best - Vec2(h, 0))),
-                 (smallest(best + Vec2(0, h)) - smallest(best - Vec2(0, h))));
-    if (!(g.norm() > 0.0)) break;
-    const Vec2 dir = g.normalized();
-    bool stepped = false;
-    for (double step = 0.25 * shortest; step > 1e-4 * shortest && !stepped; step *= 0.5)
-      stepped = try_point(best + step * dir);
-    if (!stepped) break;
+  if (climb) {
+    follow_gradient(smallest, try_point, best, +1.0, 4, 1e-7 * shortest, 0.25 * shortest,
+                    1e-4 * shortest);
   }
   if (moved) P[v] = best;
   return moved;
@@ -512,7 +542,13 @@ bool RefinementMesh::remap_interior(int from_side) {
   return true;
 }
 
-int RefinementMesh::try_collapse(int v, int u) {
+int RefinementMesh::try_collapse(int v, int u) { return collapse(v, u, nullptr); }
+
+int RefinementMesh::collapse_short(int v, int u, const std::function<bool(int, int)>& edge_ok) {
+  return collapse(v, u, &edge_ok);
+}
+
+int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* edge_ok) {
   if (v < num_input_ || on_boundary_[v] || u == v) return -1;
   const auto [t1, t2] = edge_triangles(v, u);
   if (t1 < 0 || t2 < 0) return -1;
@@ -529,6 +565,10 @@ int RefinementMesh::try_collapse(int v, int u) {
   const int c = third(t1), d = third(t2);
   if (!((common[0] == c && common[1] == d) || (common[0] == d && common[1] == c))) return -1;
 
+  if (edge_ok) {
+    for (const int w : nv)
+      if (w != u && !(*edge_ok)(u, w)) return -1;
+  }
   double before = 180.0, after = 180.0;
   for (const auto& P : pos_) {
     for (const int w : {u, v})
@@ -550,7 +590,7 @@ int RefinementMesh::try_collapse(int v, int u) {
                           corner(P[e], P[a], P[b])});
       }
   }
-  if (!(after > before + kTie)) return -1;
+  if (!edge_ok && !(after > before + kTie)) return -1;
 
   const std::vector<int> around = vertex_tris_[v];
   for (const int t : around) {
@@ -580,6 +620,114 @@ int RefinementMesh::try_collapse(int v, int u) {
   vertex_tris_.pop_back();
   on_boundary_.pop_back();
   return result;
+}
+
+int RefinementMesh::ideal_triangles(int v) const {
+  if (!on_boundary_[v]) return 6;
+  const double corner = 0.5 * (interior_angle(0, v) + interior_angle(1, v));
+  return std::max(1, static_cast<int>(std::lround(corner / 60.0)));
+}
+
+bool RefinementMesh::try_valence_flip(int a, int b) {
+  const auto quad = flip_quad(a, b);
+  if (!quad) return false;
+  const auto [t1, t2, c, d] = *quad;
+  const auto deviation = [&](int v, int change) {
+    const int k = static_cast<int>(vertex_tris_[v].size()) + change - ideal_triangles(v);
+    return k * k;
+  };
+  const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
+  const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
+  // Shape: the squared mean-ratio measure of the two triangles, summed over both meshes.
+  double shape_before = 0.0, shape_after = 0.0;
+  for (const auto& P : pos_) {
+    shape_before += shape_energy(P[a], P[b], P[c]) + shape_energy(P[b], P[a], P[d]);
+    shape_after += shape_energy(P[c], P[a], P[d]) + shape_energy(P[d], P[b], P[c]);
+  }
+  if (after > before || (after == before && !(shape_after < shape_before * (1.0 - 1e-9))) ||
+      (after < before && shape_after > 4.0 * shape_before))
+    return false;
+  replace_triangle(t1, {c, a, d});
+  replace_triangle(t2, {d, b, c});
+  return true;
+}
+
+int RefinementMesh::valence_flip_all() {
+  int flips = 0;
+  for (int sweep = 0; sweep < 10; ++sweep) {
+    int here = 0;
+    for (int t = 0; t < num_triangles(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int a = tris_[t][k], b = tris_[t][(k + 1) % 3];
+        if (a < b) here += try_valence_flip(a, b);
+      }
+    flips += here;
+    if (here == 0) break;
+  }
+  return flips;
+}
+
+bool RefinementMesh::relax_vertex(int side, int v) {
+  if (on_boundary_[v] && v < num_input_) return false;
+  auto& P = pos_[side];
+  const auto& ring = vertex_tris_[v];
+  // The local energy: the sum over v's triangles of the squared mean-ratio shape measure
+  // E = (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area), 2 for an equilateral triangle and infinite
+  // for a degenerate one (a barrier: no step can fold a triangle).
+  const auto energy = [&](const Vec2& p) {
+    double sum = 0.0;
+    for (const int t : ring) {
+      const auto& tri = tris_[t];
+      const auto at = [&](int x) -> const Vec2& { return x == v ? p : P[x]; };
+      sum += shape_energy(at(tri[0]), at(tri[1]), at(tri[2]));
+    }
+    return sum;
+  };
+  bool on_line = false;  // a boundary Steiner point, which moves along its boundary line
+  Vec2 target = Vec2::Zero();
+  if (on_boundary_[v]) {
+    const int n = static_cast<int>(boundary_.size());
+    const auto at = std::find(boundary_.begin(), boundary_.end(), v);
+    const int i = static_cast<int>(at - boundary_.begin());
+    target = 0.5 * (P[boundary_[(i + n - 1) % n]] + P[boundary_[(i + 1) % n]]);
+    on_line = true;
+  } else {
+    double area = 0.0;
+    for (const int t : ring) {
+      const auto& [a, b, c] = tris_[t];
+      const double w = orient2(P[a], P[b], P[c]);
+      target += w * (P[a] + P[b] + P[c]) / 3.0;
+      area += w;
+    }
+    if (!(area > 0.0)) return false;
+    target /= area;
+  }
+  double shortest = HUGE_VAL;
+  for (const int t : ring)
+    for (const int x : tris_[t])
+      if (x != v) shortest = std::min(shortest, (P[x] - P[v]).norm());
+  Vec2 best = P[v];
+  double best_e = energy(best);
+  bool moved = false;
+  const auto try_point = [&](const Vec2& p) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return false;
+    const double e = energy(p);
+    if (!(e < best_e * (1.0 - 1e-12))) return false;
+    best = p;
+    best_e = e;
+    moved = true;
+    return true;
+  };
+  for (const double step : {1.0, 0.5, 0.25})
+    if (try_point(P[v] + step * (target - P[v]))) break;
+  // Then descend the energy along its numerical gradient (inside only: the measure does not see
+  // size, and a boundary point that followed it could creep into a sharp corner).
+  if (!on_line) {
+    follow_gradient(energy, try_point, best, -1.0, 3, 1e-6 * shortest, 0.5 * shortest,
+                    1e-3 * shortest);
+  }
+  if (moved) P[v] = best;
+  return moved;
 }
 
 void RefinementMesh::improve_around(int v, int* flips, int* moves) {

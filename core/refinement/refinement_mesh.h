@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,11 @@ public:
   const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
   const Vec2& position(int side, int v) const { return pos_[side][v]; }
   bool is_boundary_vertex(int v) const { return on_boundary_[v] != 0; }
+  /// Shortest spacing worth making in mesh `side`: 1e-4 times the mean length of its input
+  /// boundary edges. Refinement splits no shorter edge and slides no boundary point closer to
+  /// its neighbour: near a sharp corner, halving could otherwise go on until the angles there
+  /// are known only to a few digits.
+  double min_spacing(int side) const { return min_spacing_[side]; }
 
   /// Smallest triangle angle of one mesh.
   double min_angle(int side) const;
@@ -72,7 +78,9 @@ public:
   /// of its smallest incident angle, keeping a move only when every incident triangle stays
   /// positive and the sorted incident angles improve (the smallest never drops). A boundary
   /// Steiner point (index >= num_input_vertices) slides along the straight boundary between its
-  /// two boundary neighbours; input boundary vertices never move. @return whether it moved.
+  /// two boundary neighbours, no closer to either than min_spacing(); input boundary vertices
+  /// never move.
+  /// @return whether it moved.
   bool smooth_vertex(int v);
   /// Vertices whose incident angles in mesh `side` are all at least `degrees` skip the
   /// (costly) gradient step of smooth_vertex() there. Default 180: every vertex takes it.
@@ -92,6 +100,30 @@ public:
   /// The last vertex then takes index v (so indices stay 0..n-1; input vertices keep theirs).
   /// @return the index of u after the removal, or -1 (mesh unchanged).
   int try_collapse(int v, int u);
+  /// Isotropic remeshing (Botsch-Kobbelt 2004, applied to both meshes at once): contracts the
+  /// edge v-u onto u like try_collapse() (same link condition, every changed triangle positive in
+  /// both meshes) but instead of the angle condition requires edge_ok(u, w) for every neighbour
+  /// w of v (the edges u-w afterwards, e.g. not too long). @return as try_collapse().
+  int collapse_short(int v, int u, const std::function<bool(int, int)>& edge_ok);
+  /// Flips the interior edge a-b when the quadrilateral around it is strictly convex in both
+  /// meshes and the flip brings its four vertices closer to their ideal valence: the sum of
+  /// squared differences between a vertex's triangle count and its ideal (6 inside; at a boundary
+  /// vertex its corner, averaged over both meshes, over 60 degrees, at least 1) drops.
+  /// Connectivity only: angles may drop until the vertices are relaxed. @return whether it
+  /// flipped.
+  bool try_valence_flip(int a, int b);
+  /// try_valence_flip() on every interior edge, sweeping until none flips (at most 10 sweeps).
+  /// @return the number of flips.
+  int valence_flip_all();
+  /// Moves vertex v in mesh `side` to lower the sum, over its triangles, of the squared
+  /// mean-ratio shape measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) (2 when equilateral,
+  /// infinite when degenerate, so no move folds a triangle): first toward the area-weighted
+  /// centroid of its triangles' centroids (the whole way, half or a quarter), then down the
+  /// measure's numerical gradient. A boundary Steiner point moves only toward the midpoint of
+  /// its boundary neighbours (on its straight boundary); input boundary vertices never move.
+  /// Angles may drop (shape relaxation, not the angle-guarded smooth_vertex()).
+  /// @return whether it moved.
+  bool relax_vertex(int side, int v);
   /// Flips around and smooths the vertices within two rings of `v` (after an insertion).
   void improve_around(int v, int* flips, int* moves);
   /// Neighbours of v (each once, ascending).
@@ -108,6 +140,10 @@ private:
   int add_vertex(const Vec2& s, const Vec2& t);
   bool smooth_side(int side, int v);
   int flip_from(std::vector<std::array<int, 2>> stack);
+  /// try_collapse() with edge_ok == nullptr, else collapse_short().
+  int collapse(int v, int u, const std::function<bool(int, int)>* edge_ok);
+  /// Ideal triangle count at vertex v (see try_valence_flip()).
+  int ideal_triangles(int v) const;
   /// The flip of interior edge a-b: triangles t1 = (a, b, c) and t2 = (b, a, d), when c-d is not
   /// an edge yet and the quadrilateral a, d, b, c is strictly convex in both meshes.
   struct FlipQuad {
@@ -122,6 +158,7 @@ private:
   std::vector<int> boundary_;
   int num_input_ = 0;
   double goal_[2] = {180.0, 180.0};
+  double min_spacing_[2] = {0.0, 0.0};
 };
 
 }  // namespace morphkit

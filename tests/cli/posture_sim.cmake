@@ -21,3 +21,9 @@ cli_test(${ps} "usage: --calibration-skeleton needs --silhouette" RC 2
   ARGS --motion calibrate --calibration-skeleton @OUT@/s.json)
 cli_test(${ps} "usage: bad --image-size" RC 2
   ARGS --motion calibrate --silhouette @OUT@/s.png --image-size 10x10)
+cli_test(${ps} "the old Kinect model: --inferred-jitter 0 --confusion-tracked"
+  ARGS --motion turn --seconds 1 --inferred-jitter 0 --confusion-tracked
+       -k @OUT@/k.csv -m @OUT@/m.csv
+  FILES @OUT@/k.csv @OUT@/m.csv)
+cli_test(${ps} "usage: negative --inferred-jitter" RC 2
+  ARGS --motion walk --inferred-jitter -1 -k @OUT@/k.csv -m @OUT@/m.csv)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -162,7 +163,10 @@ TEST_CASE("occlusion order: the nearer body part is visible in every frame of th
                  << " in " << back.frames_with_overlap << " frames, " << back.wrong << " wrong");
   CHECK(front.frames_with_overlap >= 2);
   CHECK(front.overlap_pixels >= 50);
-  CHECK(back.overlap_pixels == front.overlap_pixels);  // the same geometry, only depth differs
+  // The same geometry, but the pixels a third part may cover (and so are not checked) depend on
+  // which part is in front: close to, not exactly, the same count.
+  CHECK(back.overlap_pixels >= 50);
+  CHECK(std::abs(back.overlap_pixels - front.overlap_pixels) <= front.overlap_pixels / 20);
   CHECK(front.wrong == 0);
   CHECK(back.wrong == 0);
 

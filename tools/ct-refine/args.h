@@ -52,6 +52,9 @@ inline void add_args(CLI::App& app, Args& a) {
       ->check(CLI::Range(0, 100000000));
   app.add_flag("--keep-boundary", a.refine.keep_boundary,
                "Never split boundary edges (the boundary keeps exactly its vertices)");
+  app.add_flag("!--no-remesh", a.refine.remesh,
+               "When the local operations miss the target, do not retry from a compatible "
+               "isotropic remeshing");
   app.add_option("--report", a.report, "Write metrics (angles, operations, stop reason) as JSON")
       ->type_name("FILE")
       ->check(output_file());

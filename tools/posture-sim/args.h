@@ -17,7 +17,8 @@ namespace morphkit::tools::posture_sim {
 
 struct Args {
   ProceduralMotionOptions motion;  ///< --motion, --seconds, --height (defaults there)
-  KinectSimulatorOptions kinect;   ///< --jitter, --bone-drift, --surface-bias, --no-confusion
+  KinectSimulatorOptions kinect;   ///< --jitter, --bone-drift, --surface-bias, --no-confusion,
+                                   ///< --inferred-jitter, --confusion-tracked
   int seed = 1;                    ///< --seed, for the motion and the simulated noise
   std::string kinect_out;          ///< -k: simulated Kinect CSV
   std::string mocap_out;           ///< -m: ground-truth mocap CSV
@@ -55,6 +56,12 @@ inline void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_flag("--no-confusion{false}", a.kinect.left_right_confusion,
                "No left/right swap when facing away");
+  app.add_option("--inferred-jitter", a.kinect.inferred_jitter,
+                 "Per-coordinate error std of an inferred joint, metres (0: 3 x jitter)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_flag("--confusion-tracked{false}", a.kinect.confusion_inferred,
+               "Facing away, keep the swapped joints tracked (not inferred)");
   app.add_option("-k,--kinect", a.kinect_out, "Simulated Kinect skeleton CSV to write")
       ->type_name("FILE")
       ->check(output_file());

@@ -103,8 +103,8 @@ TEST_CASE("posture corrector: incremental learning appends and stays within 10% 
   WARN("offline " << offline << " m, incremental " << incremental << " m, " << appended
                   << " samples appended");
   CHECK(appended > 0);
-  // Measured about 4% worse here (self-training on its own estimates); the issue asks for
-  // "not worse", which this does not meet: a guard against regressions, not the goal.
+  // Measured 0.5% better here (5.91 mm against 5.94 mm; about 4% worse with the first Kinect
+  // simulator, whose swapped joints stayed tracked and confident); a guard against regressions.
   CHECK(incremental <= offline * 1.10);
 }
 

@@ -45,9 +45,10 @@ void require_guarantees(const MeshCase& c, const CompatibleRefinementOptions& op
   REQUIRE(r.mesh.target.topRows(n) == c.mesh.target.topRows(n));
   REQUIRE(r.mesh.source.rows() - c.mesh.source.rows() <= options.max_steiner);
   if (r.target_met) {
+    // Met to within 0.001 degrees (ct-refine(1)).
     REQUIRE(r.stop_reason == "target met");
-    REQUIRE(min_angle_of(r.mesh, 0) >= r.target_angle[0] - 1e-9);
-    REQUIRE(min_angle_of(r.mesh, 1) >= r.target_angle[1] - 1e-9);
+    REQUIRE(min_angle_of(r.mesh, 0) >= r.target_angle[0] - 1e-3);
+    REQUIRE(min_angle_of(r.mesh, 1) >= r.target_angle[1] - 1e-3);
   }
 }
 

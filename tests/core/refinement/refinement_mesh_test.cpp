@@ -28,6 +28,15 @@ void require_valid(const RefinementMesh& m, const std::string& name) {
   REQUIRE(validity.ok);
 }
 
+// Six edge midpoints (boundary edges too), so that there are Steiner points to move and
+// valences that can be off.
+void add_midpoints(RefinementMesh& m) {
+  for (int step = 0; step < 6; ++step) {
+    const auto tri = m.triangle((5 * step) % m.num_triangles());
+    m.split_edge(tri[0], tri[1]);
+  }
+}
+
 std::vector<MeshCase> cases() {
   std::vector<MeshCase> all = morphkit::test::random_meshes(40);
   for (MeshCase& c : morphkit::test::corpus_meshes()) all.push_back(std::move(c));
@@ -220,38 +229,55 @@ TEST_CASE("refinement_mesh: no compatible mesh beats its compatible corner limit
   }
 }
 
+// Inserts eight points, then collapses every Steiner vertex it can, by try_collapse() or, with
+// `short_edges`, by collapse_short() with an edge test that accepts everything (after checking
+// that one refusing everything refuses the collapse); checks each collapse and that the input
+// vertices stay. try_collapse() must also never lower the minimum angle. @return the collapses.
+int collapse_each(const MeshCase& c, bool short_edges) {
+  int collapses = 0;
+  RefinementMesh m(c.mesh);
+  for (int step = 0; step < 8; ++step)
+    m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
+  const CompatibleMesh start = m.mesh();
+  const auto any = [](int, int) { return true; };
+  const auto none = [](int, int) { return false; };
+  for (int v = m.num_vertices() - 1; v >= start.num_input_vertices; --v) {
+    if (v >= m.num_vertices()) continue;
+    for (const int u : m.neighbours(v)) {
+      const double before = both_min(m);
+      const int n = m.num_vertices(), t = m.num_triangles();
+      if (short_edges) REQUIRE(m.collapse_short(v, u, none) == -1);
+      const int w = short_edges ? m.collapse_short(v, u, any) : m.try_collapse(v, u);
+      if (w < 0) {
+        REQUIRE(m.num_vertices() == n);
+        continue;
+      }
+      ++collapses;
+      require_valid(m, c.name);
+      REQUIRE(m.num_vertices() == n - 1);
+      REQUIRE(m.num_triangles() == t - 2);
+      if (!short_edges) REQUIRE(both_min(m) >= before);
+      break;
+    }
+  }
+  const CompatibleMesh end = m.mesh();
+  for (int v = 0; v < start.num_input_vertices; ++v) {
+    REQUIRE(end.source.row(v) == start.source.row(v));
+    REQUIRE(end.target.row(v) == start.target.row(v));
+  }
+  return collapses;
+}
+
 TEST_CASE("refinement_mesh: collapses alone stay valid, keep the input vertices and never "
           "lower the minimum angle") {
   int collapses = 0;
-  for (const MeshCase& c : cases()) {
-    RefinementMesh m(c.mesh);
-    for (int step = 0; step < 8; ++step)
-      m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
-    const CompatibleMesh start = m.mesh();
-    for (int v = m.num_vertices() - 1; v >= start.num_input_vertices; --v) {
-      if (v >= m.num_vertices()) continue;
-      for (const int u : m.neighbours(v)) {
-        const double before = both_min(m);
-        const int n = m.num_vertices(), t = m.num_triangles();
-        const int w = m.try_collapse(v, u);
-        if (w < 0) {
-          REQUIRE(m.num_vertices() == n);
-          continue;
-        }
-        ++collapses;
-        require_valid(m, c.name);
-        REQUIRE(m.num_vertices() == n - 1);
-        REQUIRE(m.num_triangles() == t - 2);
-        REQUIRE(both_min(m) >= before);
-        break;
-      }
-    }
-    const CompatibleMesh end = m.mesh();
-    for (int v = 0; v < start.num_input_vertices; ++v) {
-      REQUIRE(end.source.row(v) == start.source.row(v));
-      REQUIRE(end.target.row(v) == start.target.row(v));
-    }
-  }
+  for (const MeshCase& c : cases()) collapses += collapse_each(c, false);
+  CHECK(collapses > 0);
+}
+
+TEST_CASE("refinement_mesh: short-edge collapses stay valid and respect their edge test") {
+  int collapses = 0;
+  for (const MeshCase& c : cases()) collapses += collapse_each(c, true);
   CHECK(collapses > 0);
 }
 
@@ -263,6 +289,54 @@ TEST_CASE("refinement_mesh: input and boundary vertices are never collapsed") {
       for (const int u : m.neighbours(v)) REQUIRE(m.try_collapse(v, u) == -1);
     }
   }
+}
+
+TEST_CASE("refinement_mesh: valence flips alone stay valid and bring valences closer to ideal") {
+  int total = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    add_midpoints(m);
+    for (int t = 0; t < m.num_triangles(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const auto tri = m.triangle(t);
+        if (!m.try_valence_flip(tri[k], tri[(k + 1) % 3])) continue;
+        ++total;
+        require_valid(m, c.name);
+      }
+    }
+    m.valence_flip_all();
+    require_valid(m, c.name);
+    // At a fixed point no edge flips any more.
+    for (int t = 0; t < m.num_triangles(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const auto tri = m.triangle(t);
+        CHECK_FALSE(m.try_valence_flip(tri[k], tri[(k + 1) % 3]));
+      }
+  }
+  CHECK(total > 0);
+}
+
+TEST_CASE("refinement_mesh: relaxation alone stays valid and moves no input boundary vertex") {
+  int moves = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    add_midpoints(m);
+    const CompatibleMesh start = m.mesh();
+    for (int sweep = 0; sweep < 3; ++sweep)
+      for (int v = 0; v < m.num_vertices(); ++v)
+        for (int side = 0; side < 2; ++side) {
+          if (!m.relax_vertex(side, v)) continue;
+          ++moves;
+          require_valid(m, c.name);
+        }
+    const CompatibleMesh end = m.mesh();
+    for (const int v : start.boundary) {
+      if (v >= start.num_input_vertices) continue;
+      REQUIRE(end.source.row(v) == start.source.row(v));
+      REQUIRE(end.target.row(v) == start.target.row(v));
+    }
+  }
+  CHECK(moves > 0);
 }
 
 }  // namespace
