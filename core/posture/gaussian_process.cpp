@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/posture/gp_log_marginal_likelihood.h"
+#include "core/posture/scoped_fp_traps_off.h"
 
 namespace morphkit {
 namespace {
@@ -95,6 +96,7 @@ GaussianProcess GaussianProcess::fit(Eigen::MatrixXd X, Eigen::MatrixXd Y,
   double fx = 0;
   int iterations = 0;
   try {
+    const ScopedFpTrapsOff no_traps;  // LBFGSpp's line search may divide by zero (see there)
     iterations = solver.minimize(objective, p, fx, lb, ub);
   } catch (const std::exception&) {
     iterations = options.max_iterations;  // line search gave up: keep the best point seen

@@ -14,6 +14,7 @@
 #include "core/posture/gp_log_marginal_likelihood.h"
 #include "core/posture/kmeans.h"
 #include "core/posture/posture_budget.h"
+#include "core/posture/scoped_fp_traps_off.h"
 
 namespace morphkit {
 
@@ -145,6 +146,7 @@ GaussianProcess fit_isotropic(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& 
   double fx = 0;
   int iterations = options.fit.max_iterations;
   try {
+    const ScopedFpTrapsOff no_traps;  // LBFGSpp's line search may divide by zero (see there)
     iterations = solver.minimize(objective, p, fx, lb, ub);
   } catch (const std::exception&) {
     // the line search gave up: keep the best point seen
