@@ -8,9 +8,9 @@ namespace morphkit {
 
 /// Turns floating-point traps off for its lifetime and restores them after (glibc; elsewhere a
 /// no-op). Debug test runs enable traps (tests/main.cpp) so that our own NaN and Inf crash; the
-/// L-BFGS-B line search of LBFGSpp divides by a zero gradient difference, or overflows, on a
-/// degenerate step (an objective evaluation that failed and returned its penalty) and recovers
-/// from the Inf by itself, so it runs with the traps off. Our results are checked for
+/// L-BFGS-B line search of LBFGSpp can divide by a zero gradient difference on a degenerate
+/// step (seen in its quadratic interpolation on simulated posture data) and recovers from the
+/// Inf by itself, so it runs with the traps off. Our results are checked for
 /// finiteness after it (the best point seen comes from a finite evaluation).
 class ScopedFpTrapsOff {
 public:
