@@ -54,9 +54,8 @@ class Sizing {
 public:
   Sizing(const RefinementMesh& m, const std::array<double, 2>& base, double grading)
       : mesh_(m), base_(base), grading_(grading) {
-    const std::vector<int> boundary = m.mesh().boundary;
     for (int side = 0; side < 2; ++side)
-      for (const int v : boundary) ring_[side].push_back(m.position(side, v));
+      for (const int v : m.boundary()) ring_[side].push_back(m.position(side, v));
   }
   double relative_length(int a, int b) const {
     double r = 1.0;

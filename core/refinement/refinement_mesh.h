@@ -28,6 +28,8 @@ public:
   const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
   const Vec2& position(int side, int v) const { return pos_[side][v]; }
   bool is_boundary_vertex(int v) const { return on_boundary_[v] != 0; }
+  /// The boundary loop, counter-clockwise (as CompatibleMesh::boundary).
+  const std::vector<int>& boundary() const { return boundary_; }
   /// Shortest spacing worth making in mesh `side`: 1e-4 times the mean length of its input
   /// boundary edges. Refinement splits no shorter edge and slides no boundary point closer to
   /// its neighbour: near a sharp corner, halving could otherwise go on until the angles there
