@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Evaluates ct-refine: triangulates (ct-triangulate) and refines (ct-refine) the polygon pairs of
 # testdata/polygons/corpus.txt and the Kimia-99 silhouette pairs of scripts/eval-triangulate.sh.
-# Usage: scripts/eval-refine.sh [-n VERTICES] [-a DEG] [-e EVERY] [-x "ARGS"] [-k] [-S] [DIR]
+# Usage: scripts/eval-refine.sh [-n VERTICES] [-a DEG] [-e EVERY] [-x "ARGS"] [-t "ARGS"] [-k] [-S] [DIR]
 #   DIR  folder with trainimageC_K.png (default ../shared/data/shapes/kimia99 from the repo root);
 #        when it is absent only the corpus is evaluated
 #   -n   silhouettes are resampled to this many boundary vertices (default 64)
 #   -a   ct-refine --min-angle (default 20)
 #   -e   evaluate only every EVERY-th Kimia-99 pair (default 1: all 352)
 #   -x   more ct-refine options, e.g. -x --no-remesh
+#   -t   more ct-triangulate options, e.g. -t "--match arclength"
 #   -k   keep the meshes and reports (printed at the end) instead of deleting them
 #   -S   skip scripts/setup.sh and use the tools already built
 # The targets are min(-a, corner limit of the mesh, compatible corner limit of the pair), as in
@@ -23,15 +24,17 @@ every=1
 keep=0
 setup=1
 extra=()
-while getopts "n:a:e:x:kSh" opt; do
+tri_extra=()
+while getopts "n:a:e:x:t:kSh" opt; do
   case "$opt" in
     n) vertices="$OPTARG" ;;
     a) angle="$OPTARG" ;;
     e) every="$OPTARG" ;;
     x) read -r -a extra <<<"$OPTARG" ;;
+    t) read -r -a tri_extra <<<"$OPTARG" ;;
     k) keep=1 ;;
     S) setup=0 ;;
-    *) sed -n '3,16p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    *) sed -n '3,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -93,7 +96,7 @@ for entry in "${inputs[@]}"; do
   resample=()
   [[ "$name" == corpus-* ]] || resample=(--vertices "$vertices")
   set +e
-  "$triangulate" "$src" "$tgt" "${resample[@]}" -o "$work/$name.mesh.json" \
+  "$triangulate" "$src" "$tgt" "${resample[@]}" "${tri_extra[@]}" -o "$work/$name.mesh.json" \
     --report "$work/$name.tri.json" 2>"$work/$name.err"
   rc=$?
   if ((rc == 0)); then

@@ -25,6 +25,9 @@ constexpr int kMaxPathSteps = 64;
 // Rounds between two attempts at remap().
 constexpr int kRemapEvery = 20;
 constexpr int kPathSide = -1;
+// polish_angles() aims this far above a mesh's target (degrees), so that it does not stop just
+// short of it.
+constexpr double kPolishMargin = 0.05;
 // A Steiner vertex may be removed again only this many rounds after its insertion (no cycles of
 // insertion and removal).
 constexpr int kTabu = 30;
@@ -99,6 +102,7 @@ public:
     result_.moves += mesh_.smooth_all();
     result_.flips += mesh_.flip_all();
     remap();
+    polish();
     int since_best = 0;
     born_.assign(mesh_.num_vertices(), -kTabu);
     for (;;) {
@@ -142,7 +146,16 @@ public:
         result_.moves += mesh_.smooth_all(2);
         result_.flips += mesh_.flip_all();
         remap();
+        // Polishing costs as much as many rounds: only where the rounds have stopped paying.
+        if (since_best >= kRemapEvery) polish();
       }
+    }
+    // The best mesh, polished once more.
+    mesh_ = best;
+    if (polish() > 0 && score() > best_score) {
+      best = mesh_;
+      best_score = score();
+      if (best_score.edges_ok && best_score.worst >= 1.0) result_.stop_reason = "target met";
     }
     result_.target_met = best_score.edges_ok && best_score.worst >= 1.0;
     result_.remeshed = remesh_;
@@ -202,6 +215,28 @@ private:
     ++result_.remaps;
     result_.moves += mesh_.smooth_all(2);
     result_.flips += mesh_.flip_all();
+  }
+
+  // Every interior vertex of each mesh below its target moved at once (polish_angles()): the
+  // joint step that one-vertex smoothing cannot make. The goal is the target; when lifting every
+  // angle below it at once fails (least squares would trade the smallest angle for the others),
+  // it is a little above the smallest angle. @return the meshes it improved.
+  int polish() {
+    int kept = 0;
+    for (int side = 0; side < 2; ++side) {
+      const double target = std::min(result_.target_angle[side] + kPolishMargin, 59.99);
+      const double now = mesh_.min_angle(side);
+      if (now >= result_.target_angle[side] - kReachedSlack) continue;
+      for (const double goal : {target, now + 2.0, now + 0.5}) {
+        if (goal > target) continue;
+        if (mesh_.polish_interior(side, goal)) {
+          ++kept;
+          break;
+        }
+      }
+    }
+    result_.polishes += kept;
+    return kept;
   }
 
   int split(int a, int b) {

@@ -49,6 +49,7 @@ struct CompatibleRefinementResult {
   int insertions = 0;         ///< interior points inserted in a triangle (centroids)
   int collapses = 0;          ///< Steiner vertices removed by edge contraction
   int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
+  int polishes = 0;           ///< joint moves of all interior vertices (polish_angles()) kept
   int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)
   int iterations = 0;         ///< refinement rounds run
   // (The counts are those of the run that gave the result.)

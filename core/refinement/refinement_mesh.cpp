@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/refinement/polish_angles.h"
 #include "core/triangulation/check_compatible_mesh.h"
 #include "core/triangulation/mean_value_mapping.h"
 
@@ -529,17 +530,27 @@ bool RefinementMesh::remap_interior(int from_side) {
   } catch (const SolverError&) {
     return false;  // an optional improvement: keep the mesh as it is
   }
+  return replace_if_better(to_side, std::move(moved));
+}
+
+bool RefinementMesh::replace_if_better(int side, std::vector<Vec2> moved) {
   double before = 180.0, after = 180.0;
+  const auto& P = pos_[side];
   for (const auto& [a, b, c] : tris_) {
     if (!positive(moved[a], moved[b], moved[c])) return false;
-    const auto& P = pos_[to_side];
     before = std::min({before, corner(P[a], P[b], P[c]), corner(P[b], P[c], P[a]), corner(P[c], P[a], P[b])});
     after = std::min({after, corner(moved[a], moved[b], moved[c]), corner(moved[b], moved[c], moved[a]),
                       corner(moved[c], moved[a], moved[b])});
   }
   if (!(after > before)) return false;
-  pos_[to_side] = std::move(moved);
+  pos_[side] = std::move(moved);
   return true;
+}
+
+bool RefinementMesh::polish_interior(int side, double goal_deg) {
+  std::vector<bool> movable(num_vertices());
+  for (int v = 0; v < num_vertices(); ++v) movable[v] = !on_boundary_[v];
+  return replace_if_better(side, polish_angles(tris_, pos_[side], movable, goal_deg));
 }
 
 int RefinementMesh::try_collapse(int v, int u) { return collapse(v, u, nullptr); }

@@ -95,6 +95,10 @@ public:
   /// mesh copies the first's local shapes, and keeps it only if every triangle stays positive and
   /// that mesh's smallest angle rises. @return whether it was kept.
   bool remap_interior(int from_side);
+  /// Moves every interior vertex of mesh `side` at once by polish_angles() (goal `goal_deg`,
+  /// boundary vertices fixed) and keeps the result only if every triangle stays positive and
+  /// that mesh's smallest angle rises. @return whether it was kept.
+  bool polish_interior(int side, double goal_deg);
   /// Removes the interior Steiner vertex v (index >= num_input_vertices, not on the boundary) by
   /// contracting edge v-u onto u in both meshes, when the result is a valid disk (u and v share
   /// exactly the two neighbours across the edge), every changed triangle stays positive in both
@@ -136,6 +140,9 @@ public:
 private:
   /// Interior angle of the boundary polygon at boundary vertex v in one mesh, degrees.
   double interior_angle(int side, int v) const;
+  /// Takes `moved` as mesh `side`'s positions if every triangle stays positive there and its
+  /// smallest angle rises. @return whether it did.
+  bool replace_if_better(int side, std::vector<Vec2> moved);
   void replace_triangle(int t, const std::array<int, 3>& tri);
   void remove_triangle(int t);
   int add_triangle(const std::array<int, 3>& tri);

@@ -18,13 +18,15 @@ struct Correspondence {
   Points2 source;        ///< #N by 2 resampled source, in the source's input orientation
   Points2 target;        ///< #N by 2 resampled target; row i corresponds to row i of source;
                          ///< always the same orientation as `source`
-  std::string method;    ///< "identity", "anchors" or "automatic"
+  std::string method;    ///< "identity", "anchors", "automatic" or "features"
   int target_shift = 0;  ///< automatic: target row 0 is sample `target_shift` of the target
                          ///< resampled from its vertex 0 (after any reversal)
   bool target_reversed = false;  ///< the input target had the opposite orientation and was
                                  ///< traversed backwards to match the source
   double cost = 0.0;             ///< automatic: mean squared distance of the chosen alignment, in
-                                 ///< normalised units (centroid 0, RMS radius 1); 0 for anchors
+                                 ///< normalised units (centroid 0, RMS radius 1); features: mean
+                                 ///< matching cost of the alignment (FeatureCorrespondenceOptions);
+                                 ///< 0 for identity and anchors
 };
 
 /// Resamples both boundaries to N points by arc length between consecutive anchors (thesis 4.3.3).
@@ -51,5 +53,35 @@ Correspondence resample_with_anchors(const Points2& P, const Points2& Q,
 /// orientation differs from P's (target_reversed), and both outputs have P's orientation.
 /// @throws InvalidInput for a non-simple P or Q, n < 3, or a resampled polygon that is not simple.
 Correspondence automatic_correspondence(const Points2& P, const Points2& Q, int n);
+
+/// Weights of feature_correspondence()'s matching cost. The cost of matching source sample i to
+/// target sample j is |p_i - q_j|^2 (positions normalised to centroid 0 and RMS radius 1, no
+/// rotation) + tangent_weight (1 - cos(angle between the boundary tangents)) + turning_weight
+/// (t_i - t_j)^2, where t is the boundary's turning angle over +-2% of its length, divided by pi
+/// (1 at the tip of a thin protrusion, -1 at the bottom of a thin notch).
+struct FeatureCorrespondenceOptions {
+  int samples = 0;              ///< dense samples per boundary; 0 is 8 n within [512, 1024]
+  double tangent_weight = 0.5;  ///< >= 0
+  double turning_weight = 1.0;  ///< >= 0
+  double stretch_penalty = 0.01;  ///< added per step that advances one boundary twice as fast
+};
+
+/// Matches two boundaries by their shape rather than by arc length alone: both are sampled densely
+/// at equal arc length, and a cyclic dynamic-programming alignment (dynamic time warping with the
+/// steps (1,1), (1,2) and (2,1), so one boundary never runs more than twice as fast as the other)
+/// minimises the summed matching cost of FeatureCorrespondenceOptions over every cyclic start of
+/// the target. Protrusions are thereby matched with protrusions (arms with wings, legs with tail
+/// fins) where arc length would match an arm with a fuselage. Every node of the alignment
+/// is a point of a piecewise-linear map between the two arc-length parameters, and the n output
+/// points are taken at equal steps of the mean of the two parameters (source row 0 is P's vertex 0
+/// exactly; every point lies on its input boundary).
+/// Only orientation-preserving matches are tried, as in automatic_correspondence().
+/// @param[in] P, Q  source and target polygons (#P, #Q by 2), simple
+/// @param[in] n     output vertex count, >= 3
+/// @return method "features"; cost is the alignment's mean matching cost
+/// @throws InvalidInput for a non-simple P or Q, n < 3, negative weights, or a resampled polygon
+///   that is not simple.
+Correspondence feature_correspondence(const Points2& P, const Points2& Q, int n,
+                                      const FeatureCorrespondenceOptions& options = {});
 
 }  // namespace morphkit

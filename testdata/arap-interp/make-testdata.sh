@@ -41,6 +41,7 @@ ct="$build/bin/ct-triangulate"
 "$ct" "$tmp/spiral_vs_stick_source.json" "$tmp/spiral_vs_stick_target.json" -o "$here/spiral_stick.json"
 "$ct" "$tmp/human_vs_airplane_source.json" "$tmp/human_vs_airplane_target.json" -o "$here/human_airplane.json"
 "$ct" "$tmp/rect.json" "$tmp/rect_turned_200.json" -o "$here/rect_200.json"
+# --match arclength: the correspondence this mesh was made with (before features became the default).
 "$ct" testdata/silhouettes/human.png testdata/silhouettes/airplane.png --vertices 64 \
-  -o "$here/human_airplane_png.json"
+  --match arclength -o "$here/human_airplane_png.json"
 # square_fan.json and bad_*.json are hand-written (bad_*: one defect each, see their names).

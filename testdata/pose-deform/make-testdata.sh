@@ -8,8 +8,9 @@ b=${1:-build}/bin
 here=testdata/pose-deform
 "$b/posture-sim" --motion calibrate --seconds 0.1 --silhouette "$here/calibration.png" \
   --calibration-skeleton "$here/calibration.json"
+# --match arclength: the correspondence this mesh was made with (before features became the default).
 "$b/ct-triangulate" "$here/calibration.png" testdata/silhouettes/airplane.png --vertices 96 \
-  | "$b/ct-refine" - --max-edge 8 -o "$here/mesh.json"
+  --match arclength | "$b/ct-refine" - --max-edge 8 -o "$here/mesh.json"
 tmp=$(mktemp)
 trap 'rm -f "$tmp"' EXIT
 "$b/posture-sim" --motion reach --seconds 2.1 --seed 3 -k "$tmp" -m "$here/reach.csv"

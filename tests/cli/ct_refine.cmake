@@ -14,7 +14,7 @@ cli_test(${cr} "refines comb vs star"
   CHECK1 mesh @OUT@/mesh.json --input-vertices 12
   CHECK2 report @OUT@/report.json tool=\"ct-refine\" valid=true stop_reason target_met
          source.min_angle target.min_angle source.corner_limit target.corner_limit
-         input.source.min_angle stats.flips stats.splits stats.collapses stats.moves steiner_points
+         input.source.min_angle stats.flips stats.splits stats.collapses stats.moves stats.polishes steiner_points
          compatible_corner_limit remeshed seconds)
 cli_test(${cr} "mesh from stdin to stdout" STDIN ${R}/l_notched.json ARGS - STDOUT nonempty
   CHECK1 mesh @STDOUT@ --input-vertices 6)
@@ -22,17 +22,20 @@ cli_test(${cr} "--keep-boundary adds no boundary point"
   ARGS ${R}/comb_star.json --keep-boundary -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json
   CHECK2 report @OUT@/report.json stats.boundary_splits=0)
-# At 30 degrees the local operations alone miss l_notched's target; the run from a remeshing meets it.
+# In 20 rounds the local operations alone miss regression_sliver_split's target (its compatible
+# corner limit); the run from a remeshing meets it.
 cli_test(${cr} "the second run from a remeshing meets what the local operations miss"
-  ARGS ${R}/l_notched.json --min-angle 30 -o @OUT@/mesh.json --report @OUT@/report.json
+  ARGS ${R}/regression_sliver_split.json --max-iterations 20 -o @OUT@/mesh.json
+       --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json
   CHECK2 report @OUT@/report.json remeshed=true target_met=true)
 cli_test(${cr} "--no-remesh: only the local operations"
-  ARGS ${R}/l_notched.json --min-angle 30 --no-remesh -o @OUT@/mesh.json --report @OUT@/report.json
+  ARGS ${R}/regression_sliver_split.json --max-iterations 20 --no-remesh -o @OUT@/mesh.json
+       --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json
   CHECK2 report @OUT@/report.json remeshed=false target_met=false)
 cli_test(${cr} "deterministic with the second run from a remeshing"
-  ARGS ${R}/l_notched.json --min-angle 30 REPEAT @STDOUT@)
+  ARGS ${R}/regression_sliver_split.json --max-iterations 20 REPEAT @STDOUT@)
 cli_test(${cr} "--max-steiner 0 adds no vertex"
   ARGS ${R}/l_notched.json --max-steiner 0 -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 report @OUT@/report.json steiner_points=0)

@@ -33,13 +33,28 @@ cli_test(${ct} "comb vs star, with --check"
          target.pct_le_10 target.pct_le_15 target.pct_le_20 mean_edge_deformation
          stats.common_diagonal_splits stats.link_path_splits stats.leaves stats.optimal_leaves stats.overlay_leaves stats.link_path_steiner
          stats.interior_steiner seconds)
-cli_test(${ct} "unequal counts use automatic correspondence"
+cli_test(${ct} "unequal counts are matched by features by default"
   ARGS ${P}/square.json ${P}/hexagon.json -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json --input-vertices 6
-  CHECK2 report @OUT@/report.json "correspondence.method=\"automatic\"" correspondence.vertices=6)
+  CHECK2 report @OUT@/report.json "correspondence.method=\"features\"" correspondence.vertices=6)
 cli_test(${ct} "--vertices resamples equal counts"
   ARGS ${P}/comb.json ${P}/star.json --vertices 30 -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json --input-vertices 30
+  CHECK2 report @OUT@/report.json "correspondence.method=\"features\"")
+cli_test(${ct} "--match arclength: equal arc-length steps and the best shift"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 40 --match arclength -o @OUT@/mesh.json
+       --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 40
+  CHECK2 report @OUT@/report.json "correspondence.method=\"automatic\"" correspondence.target_shift)
+cli_test(${ct} "--match features: shape-aware alignment"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 40 --match features -o @OUT@/mesh.json
+       --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 40
+  CHECK2 report @OUT@/report.json "correspondence.method=\"features\"" correspondence.vertices=40)
+cli_test(${ct} "--match arclength on unequal polygon counts"
+  ARGS ${P}/comb.json ${P}/hexagon.json --match arclength -o @OUT@/mesh.json
+       --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --input-vertices 12
   CHECK2 report @OUT@/report.json "correspondence.method=\"automatic\"")
 cli_test(${ct} "anchors"
   ARGS ${P}/square.json ${P}/hexagon.json --anchors ${B}/anchors_square_hexagon.json --vertices 12
@@ -68,9 +83,12 @@ cli_test(${ct} "deterministic: identical bytes on a second run"
 cli_test(${ct} "deterministic: images"
   ARGS ${S}/human.png ${S}/airplane.png --vertices 48 -o @OUT@/mesh.json
   REPEAT @OUT@/mesh.json)
+cli_test(${ct} "deterministic: --match features"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 48 --match features -o @OUT@/mesh.json
+  REPEAT @OUT@/mesh.json)
 cli_test(${ct} "-v explains on stderr, not stdout"
   ARGS ${P}/square.json ${P}/hexagon.json -v -o @OUT@/mesh.json
-  STDERR any STDERR_REGEX "ct-triangulate: .*automatic" STDOUT empty)
+  STDERR any STDERR_REGEX "ct-triangulate: .*features" STDOUT empty)
 
 # --- bad input: exit 3, one line naming the file, no output file
 foreach(bad two_vertices bowtie repeated_vertex zero_area malformed wrong_type)
@@ -104,6 +122,8 @@ cli_test(${ct} "usage: both inputs from stdin" RC 2 ARGS - -)
 cli_test(${ct} "usage: --vertices below 3" RC 2 ARGS ${P}/square.json ${P}/quad.json --vertices 2)
 cli_test(${ct} "usage: --threshold out of range" RC 2
   ARGS ${S}/blob.pgm ${S}/cross.pgm --threshold 300)
+cli_test(${ct} "usage: unknown --match method" RC 2
+  ARGS ${P}/square.json ${P}/hexagon.json --match nearest STDERR_REGEX "--match")
 cli_test(${ct} "usage: --vertices not a number" RC 2
   ARGS ${P}/square.json ${P}/quad.json --vertices many)
 

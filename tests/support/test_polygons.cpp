@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -205,6 +206,17 @@ Points2 random_polygon(int n, std::uint64_t seed) {
     default:
       return random_spiral_or_comb(n, seed / 3);
   }
+}
+
+double distance_to_boundary(const Points2& P, const Eigen::RowVector2d& q) {
+  double best = std::numeric_limits<double>::max();
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const Eigen::RowVector2d a = P.row(i);
+    const Eigen::RowVector2d b = P.row((i + 1) % P.rows());
+    const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (q - (a + t * (b - a))).norm());
+  }
+  return best;
 }
 
 }  // namespace morphkit::test

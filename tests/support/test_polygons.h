@@ -28,4 +28,7 @@ Points2 random_spiral_or_comb(int n, std::uint64_t seed);
 /// One of the three families, chosen by seed % 3 (star, spiky, spiral or comb).
 Points2 random_polygon(int n, std::uint64_t seed);
 
+/// Distance from q to the closed polygon P (its edges, not only its vertices).
+double distance_to_boundary(const Points2& P, const Eigen::RowVector2d& q);
+
 }  // namespace morphkit::test

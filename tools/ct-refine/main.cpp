@@ -58,6 +58,7 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
   report.set("stats.collapses", r.collapses);
   report.set("stats.moves", r.moves);
   report.set("stats.remaps", r.remaps);
+  report.set("stats.polishes", r.polishes);
   report.set("stats.iterations", r.iterations);
   report.set("seconds", seconds);  // wall time: the one non-deterministic field
   return report;
@@ -88,16 +89,16 @@ int run(Args& a) {
   write_compatible_mesh_json(json, r.mesh, provenance);
   require_valid_mesh(r.mesh, json.str());
   const MeshQuality after = mesh_quality(r.mesh);
-  log.info("stopped: " + r.stop_reason + "; min angle " + degrees(after.source.min_angle) +
-           " / " + degrees(after.target.min_angle) + " (targets " + degrees(r.target_angle[0]) +
-           " / " + degrees(r.target_angle[1]) + "), " + std::to_string(after.steiner_points) +
+  log.info("stopped: " + r.stop_reason + "; min angle " + degrees(after.source.min_angle) + " / " +
+           degrees(after.target.min_angle) + " (targets " + degrees(r.target_angle[0]) + " / " +
+           degrees(r.target_angle[1]) + "), " + std::to_string(after.steiner_points) +
            " Steiner points");
   log.detail(std::to_string(r.flips) + " flips, " + std::to_string(r.splits) + " splits (" +
              std::to_string(r.boundary_splits) + " on the boundary), " +
              std::to_string(r.insertions) + " insertions, " + std::to_string(r.collapses) +
              " collapses, " + std::to_string(r.moves) + " moves, " + std::to_string(r.remaps) +
-             " remaps, " + std::to_string(r.iterations) + " rounds, " +
-             std::to_string(seconds.count()) + " s");
+             " remaps, " + std::to_string(r.polishes) + " polishes, " +
+             std::to_string(r.iterations) + " rounds, " + std::to_string(seconds.count()) + " s");
 
   // Everything is computed; stdout (the usual -o) goes last so that a failed file leaves it empty.
   if (!a.picture.empty()) {

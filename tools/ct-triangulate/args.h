@@ -24,6 +24,7 @@ struct Args {
   std::string picture;       ///< --picture: PNG of both meshes; "" writes none
   std::string anchors;       ///< --anchors: anchor pairs JSON; "" uses no anchors
   int vertices = 0;  ///< --vertices: resample both to N; 0 keeps equal counts or uses the max
+  std::string match = "features";  ///< --match: "features" or "arclength" (resampled pairs)
   SilhouetteOptions silhouette;  ///< --simplify, --threshold (defaults documented there)
   CompatibleTriangulationOptions triangulation;  ///< --optimal-max, --max-steiner (defaults there)
   bool check = false;            ///< --check: also check the mesh as re-read from its JSON text
@@ -61,6 +62,13 @@ inline void add_args(CLI::App& app, Args& a) {
                  "larger count)")
       ->type_name("N")
       ->check(CLI::Range(3, 1000000));
+  app.add_option("--match", a.match,
+                 "How resampled boundaries are matched: features (shape-aware alignment: "
+                 "protrusions to protrusions) or arclength (equal arc-length steps, best cyclic "
+                 "shift)")
+      ->type_name("METHOD")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"arclength", "features"}));
   app.add_option("--simplify", a.silhouette.simplify_tolerance,
                  "Silhouettes: contour simplification tolerance in pixels (0 keeps every contour "
                  "pixel)")

@@ -37,7 +37,11 @@ Correspondence correspond(const Points2& P, const Points2& Q, const Args& a) {
   }
   if (P.rows() != Q.rows() || a.vertices > 0) {
     return with_input_context(
-        a.source + " -> " + a.target, [&] { return automatic_correspondence(P, Q, n); },
+        a.source + " -> " + a.target,
+        [&] {
+          return a.match == "features" ? feature_correspondence(P, Q, n)
+                                       : automatic_correspondence(P, Q, n);
+        },
         "try a larger --vertices");
   }
   if ((signed_area2(P) > 0) != (signed_area2(Q) > 0)) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Property tests of RefinementMesh: each local operation alone (flip, split, insertion, smoothing,
-// collapse) keeps random valid compatible meshes valid after every single application, and flips,
-// smoothing and collapses never lower the smallest angle; the compatible corner limit bounds them.
+// collapse, polish) keeps random valid compatible meshes valid after every single application,
+// and flips, smoothing, collapses and polishing never lower the smallest angle; the compatible
+// corner limit bounds them.
 #include "core/refinement/refinement_mesh.h"
 
 #include <algorithm>
@@ -149,6 +150,39 @@ TEST_CASE("refinement_mesh: smoothing alone stays valid, moves no boundary verte
     }
   }
   CHECK(moves > 0);
+}
+
+TEST_CASE(
+    "refinement_mesh: polishing alone stays valid, moves no boundary vertex and raises the "
+    "polished mesh's minimum angle") {
+  int kept = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    for (int step = 0; step < 6; ++step)
+      m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
+    for (int side = 0; side < 2; ++side) {
+      const CompatibleMesh start = m.mesh();
+      const double before = m.min_angle(side), other = m.min_angle(1 - side);
+      const bool polished = m.polish_interior(side, 30.0);
+      kept += polished;
+      require_valid(m, c.name);
+      const CompatibleMesh end = m.mesh();
+      // Kept only with a higher minimum; the other mesh and every boundary vertex stay as they
+      // were.
+      if (polished)
+        REQUIRE(m.min_angle(side) > before);
+      else
+        REQUIRE(
+            ((side == 0 ? end.source : end.target) == (side == 0 ? start.source : start.target)));
+      REQUIRE(m.min_angle(1 - side) == other);
+      REQUIRE(((side == 0 ? end.target : end.source) == (side == 0 ? start.target : start.source)));
+      for (const int v : end.boundary) {
+        REQUIRE(end.source.row(v) == start.source.row(v));
+        REQUIRE(end.target.row(v) == start.target.row(v));
+      }
+    }
+  }
+  CHECK(kept > 10);
 }
 
 TEST_CASE("refinement_mesh: flips with smoothing stay valid and never lower the minimum angle") {

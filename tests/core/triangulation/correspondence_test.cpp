@@ -25,6 +25,7 @@ using morphkit::InvalidInput;
 using morphkit::Points2;
 using morphkit::resample_with_anchors;
 using morphkit::signed_area2;
+using morphkit::test::distance_to_boundary;
 using morphkit::test::reversed;
 using morphkit::test::rotate_start;
 
@@ -47,17 +48,6 @@ Points2 unit_step_polygon(const std::vector<std::pair<int, int>>& corners) {
 // An asymmetric polyomino outline, perimeter 26.
 Points2 polyomino() {
   return unit_step_polygon({{0, 0}, {7, 0}, {7, 2}, {4, 2}, {4, 6}, {2, 6}, {2, 3}, {0, 3}});
-}
-
-double distance_to_boundary(const Points2& P, const Eigen::RowVector2d& q) {
-  double best = std::numeric_limits<double>::max();
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    const Eigen::RowVector2d a = P.row(i);
-    const Eigen::RowVector2d b = P.row((i + 1) % P.rows());
-    const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (q - (a + t * (b - a))).norm());
-  }
-  return best;
 }
 
 double perimeter_between(const Points2& P, int a, int b) {
