@@ -51,20 +51,7 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/eval-refine.XXXXXX")"
 if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
 
 # Corpus pairs become polygon JSON files (identity correspondence, as in the corpus tests).
-python3 - "$root/testdata/polygons/corpus.txt" "$work" <<'PY'
-import json, sys
-name = None
-for line in open(sys.argv[1]):
-    f = line.split()
-    if not f or f[0].startswith("#"):
-        continue
-    if f[0] == "name":
-        name = f[1]
-    elif f[0] in ("source", "target"):
-        xy = [float(v) for v in f[1:]]
-        poly = [[xy[i], xy[i + 1]] for i in range(0, len(xy), 2)]
-        json.dump({"version": 1, "polygon": poly}, open(f"{sys.argv[2]}/corpus-{name}.{f[0]}.json", "w"))
-PY
+python3 "$root/scripts/corpus.py" "$root/testdata/polygons/corpus.txt" "$work"
 
 inputs=()
 for src in "$work"/corpus-*.source.json; do

@@ -9,7 +9,7 @@ build="${MORPHKIT_BUILD_DIR:-build}"
 
 packages=(cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev
   libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev
-  libopencv-imgcodecs-dev libbenchmark-dev liblbfgspp-dev)
+  libopencv-imgcodecs-dev libbenchmark-dev liblbfgspp-dev python3)
 
 source scripts/apt-packages.sh
 install_missing "build and test dependencies" "${packages[@]}"
