@@ -119,6 +119,8 @@ print("(compat: the pair's compatible corner limit, which caps both targets; see
 print(f"{'pair':<26} {'valid':<5} {'steiner':>11} {'min src':>13} {'min tgt':>13} "
       f"{'limit src/tgt':>13} {'compat':>6} {'reached':<7} {'seconds':>7}")
 reached = below10 = reached_mesh = below10_mesh = 0
+groups = {}  # group -> [pairs, reached, below 10]
+labels = {"4-5": "human-airplane", "4-4": "human-human", "1-8": "fish-ray", "3-3": "quadrupeds"}
 for name, tri, ref in rows:
     lim = (ref["source"]["corner_limit"], ref["target"]["corner_limit"])
     compat = ref["compatible_corner_limit"]
@@ -129,6 +131,12 @@ for name, tri, ref in rows:
     low = any(g < min(10.0, l, compat) - 1e-3 for g, l in zip(got, lim))
     reached += ok
     below10 += low
+    group = "corpus" if name.startswith("corpus-") else labels.get(
+        "-".join(part.split("_")[0] for part in name.split("-")), "other")
+    counts = groups.setdefault(group, [0, 0, 0])
+    counts[0] += 1
+    counts[1] += ok
+    counts[2] += low
     # The same with the per-mesh corner limits alone (the compatible limit ignored).
     reached_mesh += all(g >= min(target, l) - 1e-3 for g, l in zip(got, lim))
     below10_mesh += any(g < min(10.0, l) - 1e-3 for g, l in zip(got, lim))
@@ -154,6 +162,8 @@ print(f"pairs: {n}  valid after refinement: {len(rows)} ({100.0 * len(rows) / ma
 print(f"reached min({target:g}, corner limit, compatible corner limit) in both meshes: {reached} "
       f"({100.0 * reached / max(n, 1):.1f}%)")
 print(f"below min(10, corner limit, compatible corner limit) in a mesh: {below10}")
+print("reached by group: " +
+      ", ".join(f"{g} {c[1]}/{c[0]} ({c[2]} below 10)" for g, c in groups.items()))
 print(f"with the per-mesh corner limits alone: reached {reached_mesh} "
       f"({100.0 * reached_mesh / max(n, 1):.1f}%), below 10: {below10_mesh}")
 if rows:

@@ -36,6 +36,8 @@ struct Score {
   bool edges_ok = true;
   double worst = 0.0;  // smaller of the two meshes' min angle / target, capped at 1
   double sum = 0.0;
+  /// Both meshes at their targets (and no edge too long).
+  bool met() const { return edges_ok && worst >= 1.0; }
   bool operator>(const Score& o) const {
     if (edges_ok != o.edges_ok) return edges_ok;
     if (worst != o.worst) return worst > o.worst + 1e-12;
@@ -113,7 +115,7 @@ public:
         since_best = 0;
       }
       if (options_.progress) options_.progress(std::clamp(best_score.worst, 0.0, 1.0));
-      if (s.edges_ok && s.worst >= 1.0) {
+      if (s.met()) {
         result_.stop_reason = "target met";
         break;
       }
@@ -150,14 +152,16 @@ public:
         if (since_best >= kRemapEvery) polish();
       }
     }
-    // The best mesh, polished once more.
-    mesh_ = best;
-    if (polish() > 0 && score() > best_score) {
-      best = mesh_;
-      best_score = score();
-      if (best_score.edges_ok && best_score.worst >= 1.0) result_.stop_reason = "target met";
+    // The best mesh, polished once more where it misses its target.
+    if (!best_score.met()) {
+      mesh_ = best;
+      if (polish() > 0 && score() > best_score) {
+        best = mesh_;
+        best_score = score();
+        if (best_score.met()) result_.stop_reason = "target met";
+      }
     }
-    result_.target_met = best_score.edges_ok && best_score.worst >= 1.0;
+    result_.target_met = best_score.met();
     result_.remeshed = remesh_;
     result_.mesh = best.mesh();
     score_ = best_score;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "core/geometry/validate_polygon.h"
+#include "correspondence_checks.h"
 #include "support/test_polygons.h"
 
 namespace {
@@ -24,7 +24,6 @@ using morphkit::FeatureCorrespondenceOptions;
 using morphkit::InvalidInput;
 using morphkit::Points2;
 using morphkit::signed_area2;
-using morphkit::test::distance_to_boundary;
 
 // A unit circle (one vertex per degree) with thin spikes: each spike replaces the arc of +-2
 // degrees around its angle by a tip at radius 1 + length. Counter-clockwise, starting at angle 0.
@@ -113,6 +112,7 @@ TEST_CASE("feature_correspondence: a shape matched with a shifted, scaled copy o
 
 TEST_CASE(
     "feature_correspondence: outputs are simple, on the boundaries, in the source orientation") {
+  int matched = 0;
   for (std::uint64_t seed = 0; seed < 24; ++seed) {
     Points2 P = morphkit::test::random_polygon(30 + static_cast<int>(seed) * 7, seed);
     Points2 Q = morphkit::test::random_polygon(50 + static_cast<int>(seed) * 3, seed + 1);
@@ -128,18 +128,12 @@ TEST_CASE(
       CHECK(std::string(e.what()).find("too few") != std::string::npos);
       continue;
     }
+    ++matched;
     CHECK(c.target_reversed == (seed % 2 == 1));
-    REQUIRE(c.source.rows() == n);
-    REQUIRE(c.target.rows() == n);
-    CHECK_NOTHROW(morphkit::validate_polygon(c.source, "source"));
-    CHECK_NOTHROW(morphkit::validate_polygon(c.target, "target"));
-    CHECK(signed_area2(c.source) > 0);
-    CHECK(signed_area2(c.target) > 0);
-    for (int i = 0; i < n; ++i) {
-      CHECK(distance_to_boundary(P, c.source.row(i)) < 1e-12);
-      CHECK(distance_to_boundary(Q, c.target.row(i)) < 1e-12);
-    }
+    CHECK(signed_area2(P) > 0);  // the generators' orientation, which the outputs must keep
+    morphkit::test::check_resampled_polygons(c, P, Q, n);
   }
+  CHECK(matched >= 20);  // refusals are the exception
 }
 
 TEST_CASE("feature_correspondence: deterministic; bad arguments refused") {

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "core/geometry/validate_polygon.h"
 #include "core/triangulation/check_helpers.h"
+#include "correspondence_checks.h"
 #include "support/test_polygons.h"
 
 namespace {
@@ -25,7 +25,7 @@ using morphkit::InvalidInput;
 using morphkit::Points2;
 using morphkit::resample_with_anchors;
 using morphkit::signed_area2;
-using morphkit::test::distance_to_boundary;
+using morphkit::test::check_resampled_polygons;
 using morphkit::test::reversed;
 using morphkit::test::rotate_start;
 
@@ -72,19 +72,6 @@ std::string message(const std::function<void()>& f) {
     return e.what();
   }
   return "";
-}
-
-void check_resampled_polygons(const Correspondence& c, const Points2& P, const Points2& Q, int n) {
-  REQUIRE(c.source.rows() == n);
-  REQUIRE(c.target.rows() == n);
-  CHECK_NOTHROW(morphkit::validate_polygon(c.source, "source"));
-  CHECK_NOTHROW(morphkit::validate_polygon(c.target, "target"));
-  CHECK((signed_area2(c.source) > 0) == (signed_area2(P) > 0));
-  CHECK((signed_area2(c.target) > 0) == (signed_area2(P) > 0));
-  for (int i = 0; i < n; ++i) {
-    CHECK(distance_to_boundary(P, c.source.row(i)) < 1e-12);
-    CHECK(distance_to_boundary(Q, c.target.row(i)) < 1e-12);
-  }
 }
 
 }  // namespace
