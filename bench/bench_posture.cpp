@@ -61,7 +61,8 @@ PostureModelOptions full_gp(int iterations) {
 void BM_LocalGpMixtureModel(benchmark::State& state) {
   const Pairs p = simulated(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(train_posture_model(p.kinect, p.mocap, PostureModelOptions{}));
+    benchmark::DoNotOptimize(
+        train_posture_model(p.kinect, p.states, p.mocap, PostureModelOptions{}));
   }
   state.counters["joints"] = kJointCount;
 }
@@ -69,7 +70,7 @@ void BM_LocalGpMixtureModel(benchmark::State& state) {
 void BM_FullGpModel_10Iterations(benchmark::State& state) {
   const Pairs p = simulated(static_cast<int>(state.range(0)));
   for (auto _ : state)
-    benchmark::DoNotOptimize(train_posture_model(p.kinect, p.mocap, full_gp(10)));
+    benchmark::DoNotOptimize(train_posture_model(p.kinect, p.states, p.mocap, full_gp(10)));
   state.counters["joints"] = kJointCount;
 }
 
@@ -81,7 +82,7 @@ void BM_FullGpOneJoint_10Iterations(benchmark::State& state) {
     const Normalisation t = Normalisation::of(p.kinect[i]);
     const BoneLengths l = bone_lengths(p.mocap[0]);
     const Skeleton k = retarget(t.apply(p.kinect[i]), l), m = retarget(t.apply(p.mocap[i]), l);
-    X.row(i) = joint_features(k, joint);
+    X.row(i) = joint_features(k, p.states[i], joint);
     Y.row(i) = m.row(joint) - k.row(joint);
   }
   LocalGpMixtureOptions o;
@@ -94,8 +95,8 @@ void BM_FullGpOneJoint_10Iterations(benchmark::State& state) {
 void BM_CorrectFrame(benchmark::State& state) {
   const bool full = state.range(0) == 1;
   const Pairs train = simulated(full ? 1000 : 2500), test = simulated(300, 2);
-  const PostureModel model =
-      train_posture_model(train.kinect, train.mocap, full ? full_gp(10) : PostureModelOptions{});
+  const PostureModel model = train_posture_model(train.kinect, train.states, train.mocap,
+                                                 full ? full_gp(10) : PostureModelOptions{});
   PostureCorrector corrector(model);  // L = 9, w = 0.6 / 0.2 / 0.2
   std::size_t i = 0;
   for (auto _ : state) {

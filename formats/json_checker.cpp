@@ -99,11 +99,12 @@ std::string JsonChecker::string(const Json& v, const std::string& path) const {
   return v.get<std::string>();
 }
 
-void JsonChecker::version(const Json& root, bool required) const {
+void JsonChecker::version(const Json& root, bool required, int supported) const {
   const Json* v = required ? &member(root, "", "version") : optional_member(root, "version");
   if (!v) return;
-  if (!v->is_number_integer() || v->get<std::int64_t>() != 1) {
-    fail("version", "unsupported version " + v->dump() + " (this build reads version 1)");
+  if (!v->is_number_integer() || v->get<std::int64_t>() != supported) {
+    fail("version", "unsupported version " + v->dump() + " (this build reads version " +
+                        std::to_string(supported) + ")");
   }
 }
 

@@ -73,7 +73,7 @@ void write_gp_model_json(std::ostream& out, const PostureModel& model) {
     throw InvalidInput("write_gp_model_json: the model needs 20 joints");
   }
   const PostureModelOptions& o = model.options;
-  out << "{\n  \"type\": \"posture_model\",\n  \"version\": 1,\n  \"options\": {\"regions\": "
+  out << "{\n  \"type\": \"posture_model\",\n  \"version\": 2,\n  \"options\": {\"regions\": "
       << o.mixture.regions << ", \"samples\": " << o.mixture.samples
       << ", \"nearest\": " << o.mixture.nearest << ", \"budget_kl\": " << num(o.mixture.budget_kl)
       << ", \"seed\": " << o.mixture.seed
@@ -125,7 +125,14 @@ PostureModel read_gp_model_json(const std::string& path) {
   if (check.string(check.member(root, "", "type"), "type") != "posture_model") {
     check.fail("type", "expected \"posture_model\"");
   }
-  check.version(root, true);
+  // Version 2 added the two tracking-state features of joint_features().
+  const Json& version = check.member(root, "", "version");
+  if (version == 1) {
+    check.fail("version",
+               "a version 1 model, without the tracking-state features of version 2: "
+               "train it again with posture-train");
+  }
+  check.version(root, true, 2);
   PostureModel model;
   const Json& o = check.object(check.member(root, "", "options"), "options");
   LocalGpMixtureOptions& mo = model.options.mixture;

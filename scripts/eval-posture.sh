@@ -6,8 +6,8 @@
 # motion for: raw Kinect; the two trivial baselines, (a) the per-joint mean training offset and
 # (b) k-nearest neighbours (k = 5), both on every training sample (taken from the full-GP model,
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
-# with the eq. 5.10 weights, and incremental; the full GP. Then a motion missing from the
-# database: trained on walk and wave only, turn corrected offline and incrementally.
+# with the eq. 5.10 weights, and incremental; the full GP. Then each motion missing from the
+# database in turn: trained on the other two, corrected offline and incrementally.
 # Usage: [EVAL_SEEDS="4 5"] scripts/eval-posture.sh [SECONDS]   (held-out seeds, default 2 3;
 # SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default
 # build/, as is; the full GP is trained with --max-iterations 20 to keep it to a few minutes;
@@ -33,15 +33,17 @@ for m in "${motions[@]}"; do
       -m "test_${m}_$s.m.csv"
   done
 done
-printf 'train_walk.k.csv train_walk.m.csv\ntrain_wave.k.csv train_wave.m.csv\n' > known.txt
-cp known.txt all.txt
-printf 'train_turn.k.csv train_turn.m.csv\n' >> all.txt
+for m in "${motions[@]}"; do echo "train_$m.k.csv train_$m.m.csv"; done > all.txt
 "$bin/posture-train" --list all.txt -o lgp.json --report lgp_train.json
 "$bin/posture-train" --list all.txt --full --max-iterations 20 -o full.json --report full_train.json
-"$bin/posture-train" --list known.txt -o known.json
+for m in "${motions[@]}"; do
+  grep -v "train_$m\." all.txt > "without_$m.txt"
+  "$bin/posture-train" --list "without_$m.txt" -o "without_$m.json"
+done
 
 S=(--w-temporal 0 --w-reliability 0)
-# row NAME MODEL MOTIONS -- posture-correct options: the mean eq. 5.23 error (cm) per motion.
+# row NAME MODEL MOTIONS -- posture-correct options: the mean eq. 5.23 error (cm) per motion;
+# an @ in MODEL stands for the motion (without_@.json: the model trained without it).
 row() {
   local name="$1" model="$2" list="$3"
   shift 3
@@ -50,7 +52,7 @@ row() {
     for s in "${seeds[@]}"; do
       local input="test_${m}_$s.k.csv"
       if [[ "$model" != raw ]]; then
-        "$bin/posture-correct" "$model" "$input" "$@" -o corrected.csv
+        "$bin/posture-correct" "${model//@/$m}" "$input" "$@" -o corrected.csv
         input=corrected.csv
       fi
       errors+=" $("$bin/posture-eval" "$input" "test_${m}_$s.m.csv" | awk 'NR == 2 { print $1 }')"
@@ -80,12 +82,12 @@ row "LGP  S, eq. 5.10 weights" lgp.json "${motions[*]}" --thesis-weights "${S[@]
 row "full GP  S" full.json "${motions[*]}" "${S[@]}"
 row "full GP  S+T+R" full.json "${motions[*]}"
 echo
-echo "motion missing from the database (trained on walk and wave only)"
-printf '%-34s %7s %7s\n' method turn mean
-row "Kinect (raw)" raw turn
-row "LGP  S" known.json turn "${S[@]}"
-row "LGP  S+T+R offline" known.json turn
-row "LGP  S+T+R incremental" known.json turn --incremental
+echo "motion missing from the database (trained on the other two motions)"
+printf '%-34s %7s %7s %7s %7s\n' method walk wave turn mean
+row "Kinect (raw)" raw "${motions[*]}"
+row "LGP  S" without_@.json "${motions[*]}" "${S[@]}"
+row "LGP  S+T+R offline" without_@.json "${motions[*]}"
+row "LGP  S+T+R incremental" without_@.json "${motions[*]}" --incremental
 echo
 python3 - lgp_train.json full_train.json <<'PY'
 import json, sys

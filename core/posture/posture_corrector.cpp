@@ -33,27 +33,40 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
     throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
   }
-  // The error of a reliable Kinect joint taken as it is, as the training set shows it. The
-  // stored offsets mocap - Kinect mix tracked joints with inferred ones (occluded, or swapped
-  // when facing away), whose errors are many times larger; the mean square would be theirs. The
-  // median of |y|^2 is the tracked joints': for y ~ N(0, s I_3), |y|^2 / s is chi-square with
-  // 3 degrees of freedom, median 2.366, so s_O = median |y|^2 / 2.366 (at least 1 mm^2).
+  // The error of a Kinect joint taken as it is, as the training set shows it, per tracking
+  // state: the stored inputs carry the joint's inferred flag (joint_features()), and inferred
+  // joints (occluded, or swapped when facing away) err many times more than tracked ones. For
+  // y ~ N(0, s I_3), |y|^2 / s is chi-square with 3 degrees of freedom, median 2.366, so
+  // s_O = median |y|^2 / 2.366 (at least 1 mm^2; the median, robust to the few large offsets of
+  // a state). A joint never inferred in training takes the largest inferred s_O of the model.
+  double largest_inferred = 0;
   for (int j = 0; j < kJointCount; ++j) {
-    std::vector<double> squared;
+    std::vector<double> squared[2];  // tracked, inferred
     for (const auto& r : model_.joints[j].regions()) {
+      const Eigen::MatrixXd& x = r.gp.inputs();
       const Eigen::MatrixXd& y = r.gp.targets();
+      const Eigen::Index flag = x.cols() - 2;  // joint_features(): 1 m if inferred
       for (Eigen::Index i = 0; i < y.rows(); ++i)
-        squared.push_back(y.row(i).head<3>().squaredNorm());
+        squared[x(i, flag) > 0.5 * kStateFeatureScale].push_back(y.row(i).head<3>().squaredNorm());
     }
-    double median = 0;
-    if (!squared.empty()) {
-      const auto mid = squared.begin() + static_cast<std::ptrdiff_t>(squared.size() / 2);
-      std::nth_element(squared.begin(), mid, squared.end());
-      median = *mid;
+    for (int state = 0; state < 2; ++state) {
+      std::vector<double>& v = squared[state];
+      double median = 0;
+      if (!v.empty()) {
+        const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+        std::nth_element(v.begin(), mid, v.end());
+        median = *mid;
+      }
+      observation_variance_[state][j] = v.empty() ? 0.0 : std::max(median / 2.366, 1e-6);
     }
-    observation_variance_[j] = std::max(median / 2.366, 1e-6);
+    if (observation_variance_[0][j] == 0) observation_variance_[0][j] = 1e-6;
+    largest_inferred = std::max(largest_inferred, observation_variance_[1][j]);
   }
-  temporal_variance_ = observation_variance_;
+  for (int j = 0; j < kJointCount; ++j) {
+    double& inferred = observation_variance_[1][j];
+    if (inferred == 0) inferred = std::max(largest_inferred, observation_variance_[0][j]);
+  }
+  temporal_variance_ = observation_variance_[0];
   if (options_.spatial != SpatialPredictor::kGp) {
     const int k = options_.spatial == SpatialPredictor::kMeanOffset ? INT_MAX : options_.neighbours;
     for (const LocalGpMixture& mixture : model_.joints) {
@@ -135,7 +148,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   if (temporal) yt = 2 * t.apply(corrected_[1]) - t.apply(corrected_[0]) - X;
   Skeleton M = X;
   for (int j = 0; j < kJointCount; ++j) {
-    const Eigen::RowVectorXd x = joint_features(X, j);
+    const Eigen::RowVectorXd x = joint_features(X, st, j);
     Eigen::RowVectorXd mu;
     double variance = 0, noise = 0;
     const bool gp = options_.spatial == SpatialPredictor::kGp;
@@ -152,7 +165,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     if (gp && options_.precision_weights) {
       e.spatial_variance = std::max(variance + noise, 1e-10);
       e.temporal_variance = std::max(temporal_variance_[j], 1e-10);
-      e.observation_variance = observation_variance_[j];
+      e.observation_variance = observation_variance_[st[j] == 1][j];
       if (temporal) {
         // The disagreement of the two predictions estimates s_T + s_S; the GP's own s_S is
         // far too small on held-out motion (docs/man/posture-correct.md), so it is not

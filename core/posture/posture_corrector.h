@@ -33,11 +33,10 @@ struct PostureCorrectorOptions {
   int max_region_samples = 100;          ///< a local model takes no more samples past this
   /// Weigh the terms of eq. 5.22 per joint by their precisions (posture_energy.h): the spatial
   /// term by 1 / (GP predictive variance + noise), the temporal term by 1 / a running mean of
-  /// |y_T - mu|^2, the reliability term by r^2 / s_O, s_O the error variance of a reliable Kinect
-  /// joint taken as it is: median |y|^2 / 2.366 over the joint's stored training offsets (the
-  /// median of chi-square with 3 degrees of freedom; the median, because the inferred joints'
-  /// offsets are many times larger and would dominate a mean). The weights w_S, w_T, w_R
-  /// multiply these.
+  /// |y_T - mu|^2, the reliability term by r^2 / s_O, s_O the error variance of a Kinect joint
+  /// taken as it is, per tracking state (tracked or inferred): median |y|^2 / 2.366 over the
+  /// joint's stored training offsets of that state (the median of chi-square with 3 degrees of
+  /// freedom). The weights w_S, w_T, w_R multiply these.
   /// false: fixed weights, the terms as plain squared distances. Only with kGp (the baselines
   /// have no variance); the baselines always use fixed weights.
   bool precision_weights = true;
@@ -81,7 +80,9 @@ private:
   BoneLengths calibration_count_ = BoneLengths::Zero();
   std::deque<Skeleton> raw_;          // last two filled Kinect frames, camera space
   std::deque<Skeleton> corrected_;    // last two corrected frames, camera space
-  Reliability observation_variance_;  // per joint: median squared training offset / 2.366, m^2
+  // Per tracking state (0 tracked or not tracked, 1 inferred) and joint: the median squared
+  // training offset / 2.366, m^2.
+  Reliability observation_variance_[2];
   Reliability temporal_variance_;     // per joint: running mean of |y_T - mu|^2 / 3, m^2
   bool temporal_seen_ = false;
   int frames_ = 0;

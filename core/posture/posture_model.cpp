@@ -12,7 +12,8 @@ Skeleton PostureModel::to_model_space(const Skeleton& kinect) const {
   return retarget(Normalisation::of(kinect).apply(kinect), bone_lengths(reference));
 }
 
-Skeleton PostureModel::correct_in_model_space(const Skeleton& kinect) const {
+Skeleton PostureModel::correct_in_model_space(const Skeleton& kinect,
+                                              const JointStates& states) const {
   if (joints.size() != static_cast<std::size_t>(kJointCount)) {
     throw InvalidInput("posture model has " + std::to_string(joints.size()) + " joints, not 20");
   }
@@ -20,7 +21,7 @@ Skeleton PostureModel::correct_in_model_space(const Skeleton& kinect) const {
   Skeleton c = k;
   for (int j = 0; j < kJointCount; ++j) {
     Eigen::RowVectorXd offset;
-    joints[j].predict(joint_features(k, j), &offset, nullptr);
+    joints[j].predict(joint_features(k, states, j), &offset, nullptr);
     c.row(j) += offset.head<3>();
   }
   return c;

@@ -32,7 +32,7 @@ struct PostureModel {
   /// The minimal correction (eq. 5.8 through the mixture, no temporal or reliability terms):
   /// model-space Kinect frame plus the predicted offset of each joint.
   /// @return the corrected frame in model space.
-  Skeleton correct_in_model_space(const Skeleton& kinect) const;
+  Skeleton correct_in_model_space(const Skeleton& kinect, const JointStates& states) const;
 };
 
 }  // namespace morphkit

@@ -12,11 +12,16 @@
 namespace morphkit {
 
 PostureModel train_posture_model(const std::vector<Skeleton>& kinect,
+                                 const std::vector<JointStates>& states,
                                  const std::vector<Skeleton>& mocap,
                                  const PostureModelOptions& options,
                                  std::vector<JointTrainingStats>* stats,
                                  const std::function<void(double)>& progress) {
   const std::size_t n = kinect.size();
+  if (states.size() != n) {
+    throw InvalidInput(std::to_string(n) + " Kinect frames but " + std::to_string(states.size()) +
+                       " rows of tracking states");
+  }
   if (mocap.size() != n) {
     throw InvalidInput(std::to_string(n) + " Kinect frames but " + std::to_string(mocap.size()) +
                        " mocap frames");
@@ -43,7 +48,7 @@ PostureModel train_posture_model(const std::vector<Skeleton>& kinect,
     const auto start = std::chrono::steady_clock::now();
     Eigen::MatrixXd X(n, joint_feature_dimension(j)), Y(n, 3);
     for (std::size_t i = 0; i < n; ++i) {
-      X.row(i) = joint_features(k[i], j);
+      X.row(i) = joint_features(k[i], states[i], j);
       Y.row(i) = m[i].row(j) - k[i].row(j);
     }
     LocalGpMixtureStats s;

@@ -10,6 +10,9 @@ cli_test(${pt} "trains on one pair, with a report"
   ARGS --pair ${D}/walk_kinect.csv ${D}/walk_mocap.csv ${small} -o @OUT@/model.json
        --report @OUT@/report.json
   FILES @OUT@/model.json @OUT@/report.json)
+cli_test(${pt} "a Kinect file without state columns counts as all tracked"
+  ARGS --pair ${D}/walk_mocap.csv ${D}/walk_mocap.csv ${small} -o @OUT@/model.json
+  FILES @OUT@/model.json CHECK1 report @OUT@/model.json type="posture_model" version=2)
 cli_test(${pt} "pairs from a list file"
   ARGS --list ${D}/pairs.txt ${small} -o @OUT@/model.json FILES @OUT@/model.json)
 cli_test(${pt} "full GP with budgeting"

@@ -21,7 +21,8 @@ const PostureModel& small_model() {
     const std::vector<Skeleton> truth = procedural_motion(m);
     PostureModelOptions o;
     o.mixture.regions = 3, o.mixture.samples = 6, o.mixture.budget_kl = 0.1;
-    return train_posture_model(simulate_kinect(truth).skeletons, truth, o);
+    const KinectSimulation sim = simulate_kinect(truth);
+    return train_posture_model(sim.skeletons, sim.states, truth, o);
   }();
   return model;
 }
@@ -48,7 +49,8 @@ TEST_CASE("gp model: write -> read -> write is byte-identical", "[formats][postu
   CHECK(json(back) == text);
   CHECK(back.reference == small_model().reference);
   const Skeleton k = small_model().reference;
-  CHECK(back.correct_in_model_space(k) == small_model().correct_in_model_space(k));
+  const JointStates s = JointStates::Constant(2);
+  CHECK(back.correct_in_model_space(k, s) == small_model().correct_in_model_space(k, s));
 }
 
 TEST_CASE("gp model: the reader validates every shape", "[formats][posture]") {
@@ -60,10 +62,13 @@ TEST_CASE("gp model: the reader validates every shape", "[formats][posture]") {
   };
   CHECK_THAT(error(replace(text, "\"posture_model\"", "\"mesh\"")),
              Catch::Contains("m.json: type"));
-  CHECK_THAT(error(replace(text, "\"version\": 1", "\"version\": 2")), Catch::Contains("version"));
+  CHECK_THAT(error(replace(text, "\"version\": 2", "\"version\": 3")),
+             Catch::Contains("m.json: version: unsupported version 3"));
+  CHECK_THAT(error(replace(text, "\"version\": 2", "\"version\": 1")),
+             Catch::Contains("train it again with posture-train"));
   CHECK_THAT(error(replace(text, "\"regions\": 3", "\"regions\": 4")),
              Catch::Contains("models[0].regions"));
-  CHECK_THAT(error(replace(text, "\"feature_dimension\": 12", "\"feature_dimension\": 11")),
+  CHECK_THAT(error(replace(text, "\"feature_dimension\": 14", "\"feature_dimension\": 12")),
              Catch::Contains("models[0].feature_dimension"));
   CHECK_THAT(error(replace(text, "\"theta0\": ", "\"theta0\": -")),
              Catch::Contains("theta0: must be > 0"));

@@ -34,6 +34,7 @@ int run(const Args& a) {
     for (auto& p : read_pair_list(a.list)) pairs.push_back(std::move(p));
   }
   std::vector<Skeleton> kinect, mocap;
+  std::vector<JointStates> states;
   for (const auto& [k, m] : pairs) {
     const SkeletonSequence ks = read_skeleton_csv(k), ms = read_skeleton_csv(m);
     if (ks.skeletons.size() != ms.skeletons.size()) {
@@ -42,6 +43,11 @@ int run(const Args& a) {
                          " (hint: row i of a Kinect file pairs with row i of its mocap file)");
     }
     kinect.insert(kinect.end(), ks.skeletons.begin(), ks.skeletons.end());
+    if (ks.states.empty()) {  // no <Joint>_state columns: every joint tracked
+      states.insert(states.end(), ks.skeletons.size(), JointStates::Constant(2));
+    } else {
+      states.insert(states.end(), ks.states.begin(), ks.states.end());
+    }
     mocap.insert(mocap.end(), ms.skeletons.begin(), ms.skeletons.end());
     log.info("read " + std::to_string(ks.skeletons.size()) + " frames from " + k + " and " + m);
   }
@@ -53,7 +59,8 @@ int run(const Args& a) {
   ProgressBar bar(log, "training");
   const auto start = std::chrono::steady_clock::now();
   const PostureModel model = with_input_context(
-      inputs, [&] { return train_posture_model(kinect, mocap, a.model, &stats, bar.callback()); },
+      inputs,
+      [&] { return train_posture_model(kinect, states, mocap, a.model, &stats, bar.callback()); },
       "use more frames or a smaller --regions");
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

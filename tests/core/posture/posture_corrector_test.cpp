@@ -43,7 +43,7 @@ const PostureModel& small_model() {
     const Pairs train = simulate(1, 10);
     PostureModelOptions o;
     o.mixture.regions = 10, o.mixture.samples = 30;
-    return train_posture_model(train.kinect, train.mocap, o);
+    return train_posture_model(train.kinect, train.states, train.mocap, o);
   }();
   return model;
 }
@@ -103,8 +103,9 @@ TEST_CASE("posture corrector: incremental learning appends and stays within 10% 
   WARN("offline " << offline << " m, incremental " << incremental << " m, " << appended
                   << " samples appended");
   CHECK(appended > 0);
-  // Measured 0.5% better here (5.91 mm against 5.94 mm; about 4% worse with the first Kinect
-  // simulator, whose swapped joints stayed tracked and confident); a guard against regressions.
+  // Measured 0.4% better here (5.32 mm against 5.34 mm, with the tracking-state features; about
+  // 4% worse with the first Kinect simulator, whose swapped joints stayed tracked and
+  // confident); a guard against regressions.
   CHECK(incremental <= offline * 1.10);
 }
 
