@@ -5,6 +5,7 @@
 //   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text)
 //   cli-check obj FILE --mesh MESH.json [--side source|target]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
+//   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -110,6 +111,23 @@ void check_obj(const std::string& file, const std::string& mesh_file, const std:
 
 // Morph frames of `mesh_file`: same triangles and end meshes, end frames exact, at most
 // `max_inverted` inverted triangles in any frame (-1: not checked).
+void check_png(const std::string& file, int min_width, int min_height) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char h[24] = {};
+  in.read(reinterpret_cast<char*>(h), sizeof h);
+  expect(in.gcount() == 24 && h[0] == 0x89 && h[1] == 'P' && h[2] == 'N' && h[3] == 'G' &&
+             h[12] == 'I' && h[13] == 'H' && h[14] == 'D' && h[15] == 'R',
+         file + ": not a PNG file");
+  const auto be32 = [&](int at) {
+    return static_cast<long>(h[at]) << 24 | h[at + 1] << 16 | h[at + 2] << 8 | h[at + 3];
+  };
+  const long width = be32(16), height = be32(20);
+  expect(width >= min_width && height >= min_height,
+         file + ": " + std::to_string(width) + " x " + std::to_string(height) +
+             " pixels, expected at least " + std::to_string(min_width) + " x " +
+             std::to_string(min_height));
+}
+
 void check_frames(const std::string& file, const std::string& mesh_file, int count,
                   int max_inverted, bool rotations) {
   const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);
@@ -164,12 +182,18 @@ int main(int argc, char** argv) {
   frames->add_option("--count", count, "number of frames");
   frames->add_option("--max-inverted", max_inverted, "inverted triangles allowed per frame");
   frames->add_flag("--rotations", rotations, "every frame must have per-triangle rotations");
+  int min_width = 0, min_height = 0;
+  CLI::App* png = app.add_subcommand("png", "A PNG picture of at least the given size");
+  png->add_option("FILE", file)->required();
+  png->add_option("--min-width", min_width);
+  png->add_option("--min-height", min_height);
   CLI11_PARSE(app, argc, argv);
   try {
     if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
     if (report->parsed()) check_report(file, keys);
     if (obj->parsed()) check_obj(file, mesh_file, side);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);
+    if (png->parsed()) check_png(file, min_width, min_height);
   } catch (const std::exception& e) {
     std::cerr << "cli-check: " << e.what() << '\n';
     return 1;

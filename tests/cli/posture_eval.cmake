@@ -13,7 +13,13 @@ cli_test(${pe} "raw Kinect: table, JSON, per-frame plot and trajectory"
   ARGS ${D}/walk_kinect.csv ${D}/walk_mocap.csv --report @OUT@/r.json --plot @OUT@/e.png
        --trajectory HandRight @OUT@/t.png
   STDOUT_REGEX "\n +6\\.[0-9]+  [^\n]*walk_kinect\\.csv\n.*HandRight +[0-9.]+\n"
-  FILES @OUT@/e.png @OUT@/t.png CHECK1 report @OUT@/r.json type="posture_evaluation" version=1)
+  FILES @OUT@/e.png @OUT@/t.png CHECK1 report @OUT@/r.json type="posture_evaluation" version=1
+  CHECK2 png @OUT@/e.png --min-width 900 --min-height 420)
+# Three legend entries per input and the truth: the picture grows until they all fit.
+cli_test(${pe} "the trajectory picture is tall enough for its legend"
+  ARGS ${D}/walk_kinect.csv ${D}/walk_kinect.csv ${D}/walk_kinect.csv ${D}/walk_mocap.csv
+       --trajectory HandRight @OUT@/t.png
+  FILES @OUT@/t.png CHECK1 png @OUT@/t.png --min-width 900 --min-height 640)
 cli_test(${pe} "several inputs, one from stdin" STDIN ${D}/walk_kinect.csv
   ARGS - ${D}/walk_mocap.csv ${D}/walk_mocap.csv --plot @OUT@/e.png
   STDOUT_REGEX "stdin|-\n" FILES @OUT@/e.png)

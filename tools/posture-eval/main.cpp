@@ -87,8 +87,10 @@ int run(const Args& a) {
     };
     for (std::size_t i = 0; i < sequences.size(); ++i) add(stem(a.files[i]), sequences[i], false);
     add("truth", truth, true);
+    // Three legend entries per input: the picture grows so that they all fit.
+    const int height = std::min(8192, std::max(420, 160 + 40 * static_cast<int>(series.size())));
     write_line_chart_picture(a.trajectory[1], series,
-                             {900, 420, a.trajectory[0] + " trajectory", "frame", "m"});
+                             {900, height, a.trajectory[0] + " trajectory", "frame", "m"});
   }
   std::cout << table << std::flush;
   return 0;
