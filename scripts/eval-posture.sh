@@ -8,10 +8,12 @@
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
 # with the eq. 5.10 weights, and incremental; the full GP. Then each motion missing from the
 # database in turn: trained on the other two, corrected offline and incrementally.
-# Usage: [EVAL_SEEDS="4 5"] scripts/eval-posture.sh [SECONDS]   (held-out seeds, default 2 3;
+# Usage: [EVAL_SEEDS="4 5"] [PLOTS=DIR] scripts/eval-posture.sh [SECONDS]   (held-out seeds, default 2 3;
 # SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default
 # build/, as is; the full GP is trained with --max-iterations 20 to keep it to a few minutes;
-# about 10 minutes in all on 2 cores)
+# about 10 minutes in all on 2 cores). PLOTS=DIR also writes DIR/posture-error.png, the per-frame
+# error of raw Kinect, kNN and the local GP mixture (S+T+R) on the held-out turn of the first
+# seed (thesis Fig. 5.9), and DIR/posture-trajectory.png, their HandLeft against the truth.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MORPHKIT_BUILD_DIR:-$root/build}"
@@ -20,6 +22,8 @@ seconds="${1:-10}"
 for t in posture-sim posture-train posture-correct posture-eval; do
   [[ -x "$bin/$t" ]] || { echo "eval-posture: $bin/$t not built (run scripts/setup.sh)"; exit 1; }
 done
+plots=""
+if [[ -n "${PLOTS:-}" ]]; then plots="$(cd "$PLOTS" && pwd)"; fi
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
@@ -88,6 +92,14 @@ row "Kinect (raw)" raw "${motions[*]}"
 row "LGP  S" without_@.json "${motions[*]}" "${S[@]}"
 row "LGP  S+T+R offline" without_@.json "${motions[*]}"
 row "LGP  S+T+R incremental" without_@.json "${motions[*]}" --incremental
+if [[ -n "$plots" ]]; then
+  cp "test_turn_${seeds[0]}.k.csv" kinect.csv
+  "$bin/posture-correct" full.json kinect.csv --method knn "${S[@]}" -o kNN.csv
+  "$bin/posture-correct" lgp.json kinect.csv -o local-GP.csv
+  "$bin/posture-eval" kinect.csv kNN.csv local-GP.csv "test_turn_${seeds[0]}.m.csv" \
+    --plot "$plots/posture-error.png" --trajectory HandLeft "$plots/posture-trajectory.png" >/dev/null
+  echo "wrote $plots/posture-error.png and $plots/posture-trajectory.png"
+fi
 echo
 python3 - lgp_train.json full_train.json <<'PY'
 import json, sys
