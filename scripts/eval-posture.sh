@@ -8,10 +8,10 @@
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
 # with the eq. 5.10 weights, and incremental; the full GP. Then each motion missing from the
 # database in turn: trained on the other two, corrected offline and incrementally.
-# Usage: [EVAL_SEEDS="4 5"] [PLOTS=DIR] scripts/eval-posture.sh [SECONDS]   (held-out seeds, default 2 3;
-# SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default
-# build/, as is; the full GP is trained with --max-iterations 20 to keep it to a few minutes;
-# about 10 minutes in all on 2 cores). PLOTS=DIR also writes DIR/posture-error.png, the per-frame
+# Usage: [EVAL_SEEDS="4 5"] [PLOTS=DIR] scripts/eval-posture.sh [SECONDS]
+# (held-out seeds, default 2 3; SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default build/, as
+# is; the full GP is trained with --max-iterations 20 to keep it to a few minutes; about 10
+# minutes in all on 2 cores). PLOTS=DIR also writes DIR/posture-error.png, the per-frame
 # error of raw Kinect, kNN and the local GP mixture (S+T+R) on the held-out turn of the first
 # seed (thesis Fig. 5.9), and DIR/posture-trajectory.png, their HandLeft against the truth.
 set -euo pipefail

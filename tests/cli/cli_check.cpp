@@ -109,8 +109,7 @@ void check_obj(const std::string& file, const std::string& mesh_file, const std:
                                          std::to_string(mesh.triangles.rows()));
 }
 
-// Morph frames of `mesh_file`: same triangles and end meshes, end frames exact, at most
-// `max_inverted` inverted triangles in any frame (-1: not checked).
+// A PNG file of at least min_width x min_height pixels, read from its IHDR chunk.
 void check_png(const std::string& file, int min_width, int min_height) {
   std::ifstream in(file, std::ios::binary);
   unsigned char h[24] = {};
@@ -128,6 +127,8 @@ void check_png(const std::string& file, int min_width, int min_height) {
              std::to_string(min_height));
 }
 
+// Morph frames of `mesh_file`: same triangles and end meshes, end frames exact, at most
+// `max_inverted` inverted triangles in any frame (-1: not checked).
 void check_frames(const std::string& file, const std::string& mesh_file, int count,
                   int max_inverted, bool rotations) {
   const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posture-eval: the reconstruction error of thesis eq. 5.23 of skeleton CSVs against the truth,
 // as a table, JSON and charts (docs/man/posture-eval.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
