@@ -44,6 +44,11 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
     std::vector<double> squared[2];  // tracked, inferred
     for (const auto& r : model_.joints[j].regions()) {
       const Eigen::MatrixXd& x = r.gp.inputs();
+      if (x.cols() != joint_feature_dimension(j)) {
+        throw InvalidInput("posture model: joint " + std::string(kJointNames[j]) + " has " +
+                           std::to_string(x.cols()) + " features, not " +
+                           std::to_string(joint_feature_dimension(j)));
+      }
       const Eigen::MatrixXd& y = r.gp.targets();
       const Eigen::Index flag = x.cols() - 2;  // joint_features(): 1 m if inferred
       for (Eigen::Index i = 0; i < y.rows(); ++i)

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/posture/joint_features.h"
 #include "core/posture/kinect_simulator.h"
 #include "core/posture/posture_error.h"
 #include "core/posture/procedural_motion.h"
@@ -137,6 +138,14 @@ TEST_CASE("posture corrector: refuses a model of another skeleton and bad option
   PostureModel other = small_model();
   other.joints.pop_back();
   CHECK_THROWS_AS(PostureCorrector(other), InvalidInput);
+  // A joint whose inputs lack the two tracking-state features (a version 1 model).
+  PostureModel positions_only = small_model();
+  LocalGpMixtureOptions one;
+  one.regions = 1, one.samples = 0;
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(20, joint_feature_dimension(0) - 2);
+  positions_only.joints[0] = LocalGpMixture::train(X, Eigen::MatrixXd::Random(20, 3), one);
+  CHECK_THROWS_WITH(PostureCorrector(positions_only),
+                    Catch::Contains("HipCenter has 12 features, not 14"));
   PostureCorrectorOptions o;
   o.nearest = 0;
   CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
