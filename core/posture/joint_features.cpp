@@ -16,6 +16,10 @@ Eigen::RowVectorXd joint_features(const Skeleton& s, const JointStates& states, 
   return x;
 }
 
+bool joint_features_inferred(const Eigen::RowVectorXd& x) {
+  return x(x.size() - 2) > 0.5 * kStateFeatureScale;
+}
+
 int joint_feature_dimension(int joint) {
   return 3 * (1 + static_cast<int>(bone_neighbours(joint).size())) + 2;
 }

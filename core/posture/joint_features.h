@@ -25,4 +25,7 @@ Eigen::RowVectorXd joint_features(const Skeleton& s, const JointStates& states, 
 /// The length of joint_features(s, states, joint).
 int joint_feature_dimension(int joint);
 
+/// Whether features `x` (from joint_features()) are those of an inferred joint.
+bool joint_features_inferred(const Eigen::RowVectorXd& x);
+
 }  // namespace morphkit

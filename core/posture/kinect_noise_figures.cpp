@@ -5,18 +5,9 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/posture/median.h"
 
 namespace morphkit {
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const auto mid = v.begin() + v.size() / 2;
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-}  // namespace
 
 KinectNoiseFigures kinect_noise_figures(const std::vector<std::vector<Skeleton>>& sequences) {
   KinectNoiseFigures r;

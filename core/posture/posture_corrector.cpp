@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/posture/joint_features.h"
+#include "core/posture/median.h"
 #include "core/posture/normalisation.h"
 #include "core/posture/retarget.h"
 
@@ -50,21 +51,14 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
                            std::to_string(joint_feature_dimension(j)));
       }
       const Eigen::MatrixXd& y = r.gp.targets();
-      const Eigen::Index flag = x.cols() - 2;  // joint_features(): 1 m if inferred
-      for (Eigen::Index i = 0; i < y.rows(); ++i)
-        squared[x(i, flag) > 0.5 * kStateFeatureScale].push_back(y.row(i).head<3>().squaredNorm());
-    }
-    for (int state = 0; state < 2; ++state) {
-      std::vector<double>& v = squared[state];
-      double median = 0;
-      if (!v.empty()) {
-        const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-        std::nth_element(v.begin(), mid, v.end());
-        median = *mid;
+      for (Eigen::Index i = 0; i < y.rows(); ++i) {
+        squared[joint_features_inferred(x.row(i))].push_back(y.row(i).head<3>().squaredNorm());
       }
-      observation_variance_[state][j] = v.empty() ? 0.0 : std::max(median / 2.366, 1e-6);
     }
-    if (observation_variance_[0][j] == 0) observation_variance_[0][j] = 1e-6;
+    observation_variance_[0][j] = std::max(median(squared[0]) / 2.366, 1e-6);
+    // 0 marks a joint never inferred in training, filled in below.
+    observation_variance_[1][j] =
+        squared[1].empty() ? 0.0 : std::max(median(squared[1]) / 2.366, 1e-6);
     largest_inferred = std::max(largest_inferred, observation_variance_[1][j]);
   }
   for (int j = 0; j < kJointCount; ++j) {

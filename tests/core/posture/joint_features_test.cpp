@@ -42,6 +42,8 @@ TEST_CASE("joint features: inferred joints set the state features, not-tracked o
   CHECK(hand.tail<2>()(1) == Approx(kStateFeatureScale * 16 / 20.0));
   CHECK(spine.tail<2>()(0) == 0);
   CHECK(spine.tail<2>()(1) == Approx(kStateFeatureScale * 16 / 20.0));
+  CHECK(joint_features_inferred(hand));
+  CHECK_FALSE(joint_features_inferred(spine));
   // The positions are the same as in a front view: only the states tell the two apart.
   const Eigen::RowVectorXd front = joint_features(s, JointStates::Constant(2), 11);
   CHECK(hand.head(hand.size() - 2) == front.head(front.size() - 2));
