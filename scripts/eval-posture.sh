@@ -6,8 +6,9 @@
 # motion for: raw Kinect; the two trivial baselines, (a) the per-joint mean training offset and
 # (b) k-nearest neighbours (k = 5), both on every training sample (taken from the full-GP model,
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
-# with the eq. 5.10 weights, and incremental; the full GP. Then each motion missing from the
-# database in turn: trained on the other two, corrected offline and incrementally.
+# with the eq. 5.10 weights, incremental, and with eq. 5.20's undamped constant velocity; the
+# full GP. Then each motion missing from the database in turn (trained on the other two): the
+# same terms, offline and incrementally.
 # Usage: [EVAL_SEEDS="4 5"] [PLOTS=DIR] scripts/eval-posture.sh [SECONDS]
 # (held-out seeds, default 2 3; SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default build/, as
 # is; the full GP is trained with --max-iterations 20 to keep it to a few minutes; about 10
@@ -82,6 +83,7 @@ row "LGP  S+T" lgp.json "${motions[*]}" --w-reliability 0
 row "LGP  S+R" lgp.json "${motions[*]}" --w-temporal 0
 row "LGP  S+T+R" lgp.json "${motions[*]}"
 row "LGP  S+T+R incremental" lgp.json "${motions[*]}" --incremental
+row "LGP  S+T+R, undamped eq. 5.20" lgp.json "${motions[*]}" --temporal-damping 1
 row "LGP  S, eq. 5.10 weights" lgp.json "${motions[*]}" --thesis-weights "${S[@]}"
 row "full GP  S" full.json "${motions[*]}" "${S[@]}"
 row "full GP  S+T+R" full.json "${motions[*]}"
@@ -90,8 +92,11 @@ echo "motion missing from the database (trained on the other two motions)"
 printf '%-34s %7s %7s %7s %7s\n' method walk wave turn mean
 row "Kinect (raw)" raw "${motions[*]}"
 row "LGP  S" without_@.json "${motions[*]}" "${S[@]}"
+row "LGP  S+T" without_@.json "${motions[*]}" --w-reliability 0
+row "LGP  S+R" without_@.json "${motions[*]}" --w-temporal 0
 row "LGP  S+T+R offline" without_@.json "${motions[*]}"
 row "LGP  S+T+R incremental" without_@.json "${motions[*]}" --incremental
+row "LGP  S+T+R, undamped eq. 5.20" without_@.json "${motions[*]}" --temporal-damping 1
 if [[ -n "$plots" ]]; then
   cp "test_turn_${seeds[0]}.k.csv" kinect.csv
   "$bin/posture-correct" full.json kinect.csv --method knn "${S[@]}" -o kNN.csv

@@ -34,6 +34,9 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
     throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
   }
+  if (!(options_.temporal_damping >= 0 && options_.temporal_damping <= 1)) {
+    throw InvalidInput("posture corrector: temporal damping must be in [0, 1]");
+  }
   // The error of a Kinect joint taken as it is, as the training set shows it, per tracking
   // state: the stored inputs carry the joint's inferred flag (joint_features()), and inferred
   // joints (occluded, or swapped when facing away) err many times more than tracked ones. For
@@ -144,7 +147,10 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   const Skeleton X = retarget(t.apply(k), reference);
   const bool temporal = corrected_.size() >= 2;
   Skeleton yt = Skeleton::Zero();
-  if (temporal) yt = 2 * t.apply(corrected_[1]) - t.apply(corrected_[0]) - X;
+  if (temporal) {
+    const double lambda = options_.temporal_damping;
+    yt = (1 + lambda) * t.apply(corrected_[1]) - lambda * t.apply(corrected_[0]) - X;
+  }
   Skeleton M = X;
   for (int j = 0; j < kJointCount; ++j) {
     const Eigen::RowVectorXd x = joint_features(X, st, j);

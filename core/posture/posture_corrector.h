@@ -28,7 +28,11 @@ struct PostureCorrectorOptions {
   JointReliabilityOptions reliability;
   bool incremental = false;              ///< Algorithm 5.2 after every frame (kGp only)
   double incremental_reliability = 0.9;  ///< a joint is confident at this reliability or more
-  double incremental_variance = 1e-4;    ///< ... and at most this predictive variance, m^2
+  /// ... and at most this posterior variance of its corrected offset, m^2 (10 cm per
+  /// coordinate). With the reliability term, a joint of reliability >= 0.9 is always below it
+  /// unless its tracking state's s_O is large; 1e-4 (1 cm) kept out exactly the joints a
+  /// missing motion needs learnt (docs/man/posture-correct.md).
+  double incremental_variance = 0.01;
   double new_region_similarity = 1e-3;   ///< w_similar: below it a new local model starts
   int max_region_samples = 100;          ///< a local model takes no more samples past this
   /// Weigh the terms of eq. 5.22 per joint by their precisions (posture_energy.h): the spatial
@@ -41,6 +45,11 @@ struct PostureCorrectorOptions {
   /// have no variance); the baselines always use fixed weights.
   bool precision_weights = true;
   double temporal_memory = 0.1;  ///< the running mean's update rate per frame, (0, 1]
+  /// lambda of the temporal target y_T = (1 + lambda) M_{t-1} - lambda M_{t-2} - X_t, [0, 1]:
+  /// the constant velocity of eq. 5.20 at 1, damped below (0 keeps the previous posture). The
+  /// undamped velocity, fed back from the corrected frames, overshoots where a limb turns; 0.25
+  /// was chosen on the tuning seeds of scripts/eval-posture.sh (docs/man/posture-correct.md).
+  double temporal_damping = 0.25;
 };
 
 /// One corrected frame.

@@ -14,13 +14,13 @@ struct PostureEnergyWeights {
 
 /// The terms of one joint's energy in model space (metres), as functions of its offset y (1 by 3):
 ///   E(y) = w_S |y - mu|^2 / s_S + w_T |y - y_T|^2 / s_T + w_R r^2 |y|^2 / s_O
-/// with mu the spatial prediction (eqs. 5.7, 5.13), y_T = 2 M_{t-1} - M_{t-2} - X_t the constant
-/// velocity offset (eq. 5.20) and r the joint's reliability (eq. 5.21). Each term is the negative
-/// log of a Gaussian (times 2): E_S of N(mu, s_S I), E_T of N(y_T, s_T I) and E_R of
-/// N(0, s_O / r^2 I), the observation's own error, so the weights multiply precisions. With the
-/// variances at 1 (the defaults) the terms are plain squared distances and the weights alone
-/// decide (the fixed 0.6 / 0.2 / 0.2 mix); PostureCorrector fills in per-joint variances
-/// (PostureCorrectorOptions::precision_weights).
+/// with mu the spatial prediction (eqs. 5.7, 5.13), y_T the temporal target (the constant
+/// velocity offset 2 M_{t-1} - M_{t-2} - X_t of eq. 5.20, damped by PostureCorrector) and r the
+/// joint's reliability (eq. 5.21). Each term is the negative log of a Gaussian (times 2): E_S of
+/// N(mu, s_S I), E_T of N(y_T, s_T I) and E_R of N(0, s_O / r^2 I), the observation's own error, so
+/// the weights multiply precisions. With the variances at 1 (the defaults) the terms are plain
+/// squared distances and the weights alone decide (the fixed 0.6 / 0.2 / 0.2 mix); PostureCorrector
+/// fills in per-joint variances (PostureCorrectorOptions::precision_weights).
 struct JointEnergy {
   Eigen::RowVector3d spatial_mean = Eigen::RowVector3d::Zero();  ///< mu
   bool has_temporal = false;  ///< false for the first two frames: no E_T

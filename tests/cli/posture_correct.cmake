@@ -66,3 +66,8 @@ cli_test(${pc} "precision weights by default"
   CHECK1 report @OUT@/r.json options.precision_weights=true)
 cli_test(${pc} "usage: --temporal-memory out of range" RC 2
   ARGS ${M} ${D}/walk_kinect.csv --temporal-memory 0)
+cli_test(${pc} "--temporal-damping 1 (eq. 5.20) is recorded in the report"
+  ARGS ${M} ${D}/walk_kinect.csv --temporal-damping 1 -o @OUT@/c.csv --report @OUT@/r.json
+  CHECK1 report @OUT@/r.json options.temporal_damping=1)
+cli_test(${pc} "usage: --temporal-damping out of range" RC 2
+  ARGS ${M} ${D}/walk_kinect.csv --temporal-damping 1.5)

@@ -54,6 +54,10 @@ inline void add_args(CLI::App& app, Args& a) {
                  "Update rate of the temporal term's running variance, per frame")
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
+  app.add_option("--temporal-damping", c.temporal_damping,
+                 "lambda: temporal target (1 + lambda) M[t-1] - lambda M[t-2]; 1 = eq. 5.20")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--nearest", c.nearest, "L, local models combined per prediction")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -82,7 +86,7 @@ inline void add_args(CLI::App& app, Args& a) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--confident-variance", c.incremental_variance,
-                 "--incremental: maximum predictive variance, m^2")
+                 "--incremental: maximum posterior variance of the corrected offset, m^2")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   app.add_option("--new-region-similarity", c.new_region_similarity,

@@ -55,6 +55,7 @@ int run(const Args& a) {
     r.set("options.w_reliability", a.corrector.weights.reliability);
     r.set("options.nearest", a.corrector.nearest);
     r.set("options.precision_weights", a.corrector.precision_weights);
+    r.set("options.temporal_damping", a.corrector.temporal_damping);
     r.set("options.incremental", a.corrector.incremental);
     write_file_atomically(a.report, [&](std::ostream& o) { o << r.to_json(); });
   }

@@ -23,9 +23,10 @@ struct Pairs {
   std::vector<JointStates> states;
 };
 
-Pairs simulate(std::uint64_t seed, double seconds) {
+Pairs simulate(std::uint64_t seed, double seconds,
+               const std::vector<const char*>& kinds = {"walk", "wave"}) {
   Pairs p;
-  for (const char* kind : {"walk", "wave"}) {
+  for (const char* kind : kinds) {
     ProceduralMotionOptions m;
     m.kind = kind, m.seed = seed, m.seconds = seconds;
     const std::vector<Skeleton> truth = procedural_motion(m);
@@ -50,8 +51,9 @@ const PostureModel& small_model() {
 }
 
 std::vector<Skeleton> correct_all(const Pairs& p, const PostureCorrectorOptions& o,
-                                  int* appended = nullptr) {
-  PostureCorrector corrector(small_model(), o);
+                                  int* appended = nullptr,
+                                  const PostureModel& model = small_model()) {
+  PostureCorrector corrector(model, o);
   std::vector<Skeleton> out;
   for (std::size_t i = 0; i < p.kinect.size(); ++i)
     out.push_back(corrector.correct(p.kinect[i], p.states[i]).skeleton);
@@ -104,10 +106,28 @@ TEST_CASE("posture corrector: incremental learning appends and stays within 10% 
   WARN("offline " << offline << " m, incremental " << incremental << " m, " << appended
                   << " samples appended");
   CHECK(appended > 0);
-  // Measured 0.4% better here (5.32 mm against 5.34 mm, with the tracking-state features; about
-  // 4% worse with the first Kinect simulator, whose swapped joints stayed tracked and
-  // confident); a guard against regressions.
+  // Measured 0.2% worse here (5.21 mm against 5.20 mm; 0.4% better while a confident joint
+  // had to have a posterior variance of 1 cm^2 or less, about 4% worse with the first Kinect
+  // simulator, whose swapped joints stayed tracked and confident); a guard against regressions.
   CHECK(incremental <= offline * 1.10);
+}
+
+TEST_CASE("posture corrector: incremental learning lowers the error on a missing motion",
+          "[posture]") {
+  // Trained without any wave: the waving hand's spatial prediction is uncertain, so its
+  // corrected offset leans on the observation where that is reliable, and appending those
+  // frames teaches the model the new motion (scripts/eval-posture.sh, missing wave).
+  const Pairs train = simulate(1, 10, {"walk", "turn"});
+  const PostureModel model = train_posture_model(train.kinect, train.states, train.mocap, {});
+  const Pairs wave = simulate(2, 10, {"wave"});
+  PostureCorrectorOptions o;
+  const double offline = posture_error(correct_all(wave, o, nullptr, model), wave.mocap);
+  o.incremental = true;
+  int appended = 0;
+  const double incremental = posture_error(correct_all(wave, o, &appended, model), wave.mocap);
+  WARN("missing wave: offline " << offline << " m, incremental " << incremental << " m, "
+                                << appended << " samples appended");
+  CHECK(incremental < 0.95 * offline);
 }
 
 TEST_CASE("posture corrector: not-tracked and NaN joints never reach the output", "[posture]") {
@@ -155,4 +175,28 @@ TEST_CASE("posture corrector: refuses a model of another skeleton and bad option
   o = {};
   o.temporal_memory = 0;
   CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+  o = {};
+  o.temporal_damping = 1.5;
+  CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+}
+
+TEST_CASE("posture corrector: the damped temporal target beats eq. 5.20's constant velocity",
+          "[posture][energy]") {
+  // Eq. 5.20's undamped velocity, fed back from the corrected frames, overshoots where a limb
+  // turns (measured by scripts/eval-posture.sh, rows "undamped eq. 5.20").
+  const std::vector<const char*> motions = {"walk", "wave", "turn"};
+  const Pairs train = simulate(1, 10, motions);
+  const PostureModel model = train_posture_model(train.kinect, train.states, train.mocap, {});
+  for (const char* motion : motions) {
+    const Pairs test = simulate(2, 10, {motion});
+    auto error = [&](double damping) {
+      PostureCorrectorOptions o;
+      o.temporal_damping = damping;
+      return posture_error(correct_all(test, o, nullptr, model), test.mocap);
+    };
+    const double undamped = error(1), damped = error(PostureCorrectorOptions{}.temporal_damping);
+    WARN(motion << ", S+T+R: constant velocity (eq. 5.20) " << undamped << " m, damped " << damped
+                << " m");
+    CHECK(damped < undamped);
+  }
 }
