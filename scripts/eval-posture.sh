@@ -6,9 +6,9 @@
 # motion for: raw Kinect; the two trivial baselines, (a) the per-joint mean training offset and
 # (b) k-nearest neighbours (k = 5), both on every training sample (taken from the full-GP model,
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
-# with the eq. 5.10 weights, incremental, and with eq. 5.20's undamped constant velocity; the
-# full GP. Then each motion missing from the database in turn (trained on the other two): the
-# same terms, offline and incrementally.
+# with the eq. 5.10 weights, incremental, with eq. 5.20's undamped constant velocity and with a
+# five times stronger reliability term; the full GP. Then each motion missing from the database
+# in turn (trained on the other two): the same terms, offline and incrementally.
 # Usage: [EVAL_SEEDS="4 5"] [PLOTS=DIR] scripts/eval-posture.sh [SECONDS]
 # (held-out seeds, default 2 3; SECONDS default 10; uses $MORPHKIT_BUILD_DIR, default build/, as
 # is; the full GP is trained with --max-iterations 20 to keep it to a few minutes; about 10
@@ -84,6 +84,7 @@ row "LGP  S+R" lgp.json "${motions[*]}" --w-temporal 0
 row "LGP  S+T+R" lgp.json "${motions[*]}"
 row "LGP  S+T+R incremental" lgp.json "${motions[*]}" --incremental
 row "LGP  S+T+R, undamped eq. 5.20" lgp.json "${motions[*]}" --temporal-damping 1
+row "LGP  S+T+R, w_R = 1" lgp.json "${motions[*]}" --w-reliability 1
 row "LGP  S, eq. 5.10 weights" lgp.json "${motions[*]}" --thesis-weights "${S[@]}"
 row "full GP  S" full.json "${motions[*]}" "${S[@]}"
 row "full GP  S+T+R" full.json "${motions[*]}"
