@@ -29,7 +29,7 @@ echo "demo-occlusion: calibration silhouette and skeleton"
   --calibration-skeleton "$out/calibration.json"
 echo "demo-occlusion: ct-triangulate | ct-refine (calibration shape -> airplane)"
 "$b/ct-triangulate" "$out/calibration.png" testdata/silhouettes/airplane.png --vertices 96 \
-  | "$b/ct-refine" - --max-edge 8 -o "$out/mesh.json" --picture "$out/mesh.png"
+  | "$b/ct-refine" - --max-edge 8 --min-angle 15 -o "$out/mesh.json" --picture "$out/mesh.png"
 
 echo "demo-occlusion: posture-train on simulated pairs"
 : >"$out/pairs.txt"

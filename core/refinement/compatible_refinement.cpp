@@ -31,6 +31,8 @@ constexpr double kPolishMargin = 0.05;
 // A Steiner vertex may be removed again only this many rounds after its insertion (no cycles of
 // insertion and removal).
 constexpr int kTabu = 30;
+// Rounds of polishing, flips and smoothing on the best mesh when it misses its target.
+constexpr int kFinalRounds = 10;
 
 struct Score {
   bool edges_ok = true;
@@ -132,7 +134,9 @@ public:
         break;
       }
       ++result_.iterations;
-      ++since_best;
+      // Splitting the edges longer than max_edge comes first and always progresses (each split
+      // halves one), even while the angles it leaves do not beat the best mesh yet.
+      since_best = s.edges_ok ? since_best + 1 : 0;
       if (!s.edges_ok) {
         const auto [a, b] = too_long_edge();
         const int v = split(a, b);
@@ -152,13 +156,26 @@ public:
         if (since_best >= kRemapEvery) polish();
       }
     }
-    // The best mesh, polished once more where it misses its target.
+    // The best mesh, polished in fine steps where it misses its target (alternating with flips
+    // and smoothing, at most kFinalRounds times).
     if (!best_score.met()) {
       mesh_ = best;
-      if (polish() > 0 && score() > best_score) {
+      for (int round = 0; round < kFinalRounds; ++round) {
+        if (polish(true) == 0) {
+          // Stuck for these connectivity and positions: flips and one-vertex moves that the
+          // polished mesh now allows, then polishing again.
+          const int flips = mesh_.flip_all(), moves = mesh_.smooth_all(2);
+          result_.flips += flips;
+          result_.moves += moves;
+          if (flips + moves == 0) break;
+        }
+        if (!(score() > best_score)) continue;
         best = mesh_;
         best_score = score();
-        if (best_score.met()) result_.stop_reason = "target met";
+        if (best_score.met()) {
+          result_.stop_reason = "target met";
+          break;
+        }
       }
     }
     result_.target_met = best_score.met();
@@ -221,17 +238,20 @@ private:
     result_.flips += mesh_.flip_all();
   }
 
-  // Every interior vertex of each mesh below its target moved at once (polish_angles()): the
-  // joint step that one-vertex smoothing cannot make. The goal is the target; when lifting every
-  // angle below it at once fails (least squares would trade the smallest angle for the others),
-  // it is a little above the smallest angle. @return the meshes it improved.
-  int polish() {
+  // Every free vertex of each mesh below its target moved at once (polish_angles()): the joint
+  // step that one-vertex smoothing cannot make. The goal is the target; when lifting every angle
+  // below it at once fails (least squares would trade the smallest angle for the others), it is
+  // a little above the smallest angle; `fine` steps only that little (the end of the run, where
+  // the larger goals have failed). @return the meshes it improved.
+  int polish(bool fine = false) {
     int kept = 0;
     for (int side = 0; side < 2; ++side) {
       const double target = std::min(result_.target_angle[side] + kPolishMargin, 59.99);
       const double now = mesh_.min_angle(side);
       if (now >= result_.target_angle[side] - kReachedSlack) continue;
-      for (const double goal : {target, now + 2.0, now + 0.5}) {
+      const std::vector<double> goals = fine ? std::vector<double>{now + 0.5, now + 0.1}
+                                             : std::vector<double>{target, now + 2.0, now + 0.5};
+      for (const double goal : goals) {
         if (goal > target) continue;
         if (mesh_.polish_interior(side, goal)) {
           ++kept;

@@ -49,7 +49,7 @@ struct CompatibleRefinementResult {
   int insertions = 0;         ///< interior points inserted in a triangle (centroids)
   int collapses = 0;          ///< Steiner vertices removed by edge contraction
   int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
-  int polishes = 0;           ///< joint moves of all interior vertices (polish_angles()) kept
+  int polishes = 0;           ///< joint moves of all free vertices (polish_angles()) kept
   int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)
   int iterations = 0;         ///< refinement rounds run
   // (The counts are those of the run that gave the result.)
@@ -69,7 +69,11 @@ struct CompatibleRefinementResult {
 /// fewer Steiner points).
 /// Every 20 rounds every vertex is smoothed (two sweeps) and every edge flipped, and the mesh
 /// further below its target may also be re-placed whole by the mean
-/// value coordinates of the other (thesis 3.3.2), kept only if valid and better.
+/// value coordinates of the other (thesis 3.3.2), kept only if valid and better. The free
+/// vertices of a mesh below its target also move all at once (RefinementMesh::polish_interior())
+/// at the start, every 20 rounds once the rounds stall, and, when the target is missed, on the
+/// best mesh at the end, alternating with flips and smoothing while that still raises it.
+/// Splits for max_edge come first and do not count as rounds without a better mesh.
 /// Guarantees: the result passes check_compatible_mesh(); its smallest angle over both meshes is
 /// at least the input's, and each mesh's is at least min(its input minimum, its target); the
 /// vertices of the input keep their indices (input boundary vertices never move, the others may);

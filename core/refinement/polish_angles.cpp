@@ -13,10 +13,17 @@ namespace {
 
 constexpr double kRadians = 3.14159265358979323846 / 180.0;
 
+// The unknowns of one vertex: its first index (-1: fixed) and either two (x, y) or one (the
+// distance along `axis`, a unit vector).
+struct Unknown {
+  int first = -1;
+  Vec2 axis = Vec2::Zero();  // zero: both coordinates
+};
+
 // Residuals max(0, goal - angle) of every corner and, when J is given, their gradients as
-// the normal equations J^T J (triplets) and J^T r, over the 2 * #movable unknowns.
+// the normal equations J^T J (triplets) and J^T r, over the unknowns.
 double residuals(const std::vector<std::array<int, 3>>& tris, const std::vector<Vec2>& P,
-                 const std::vector<int>& unknown, double goal,
+                 const std::vector<Unknown>& unknown, double goal,
                  std::vector<Eigen::Triplet<double>>* JtJ, Eigen::VectorXd* Jtr) {
   double energy = 0.0;
   for (const auto& tri : tris) {
@@ -33,18 +40,24 @@ double residuals(const std::vector<std::array<int, 3>>& tris, const std::vector<
       const Vec2 gc = -Vec2(-v.y(), v.x()) / v.squaredNorm();
       const Vec2 gb = Vec2(-u.y(), u.x()) / u.squaredNorm();
       const Vec2 ga = -(gb + gc);
-      const int ids[3] = {unknown[a], unknown[b], unknown[c]};
+      const Unknown* ids[3] = {&unknown[a], &unknown[b], &unknown[c]};
       const Vec2* grads[3] = {&ga, &gb, &gc};
+      // Each vertex's gradient over its own unknowns (one or two of them).
+      double g[3][2];
+      int dims[3];
       for (int i = 0; i < 3; ++i) {
-        if (ids[i] < 0) continue;
-        for (int di = 0; di < 2; ++di) {
-          const int row = 2 * ids[i] + di;
-          (*Jtr)(row) += (*grads[i])(di)*r;
-          for (int j = 0; j < 3; ++j) {
-            if (ids[j] < 0) continue;
-            for (int dj = 0; dj < 2; ++dj)
-              JtJ->emplace_back(row, 2 * ids[j] + dj, (*grads[i])(di) * (*grads[j])(dj));
-          }
+        const bool sliding = ids[i]->axis != Vec2::Zero();
+        dims[i] = ids[i]->first < 0 ? 0 : sliding ? 1 : 2;
+        g[i][0] = sliding ? grads[i]->dot(ids[i]->axis) : (*grads[i])(0);
+        g[i][1] = (*grads[i])(1);
+      }
+      for (int i = 0; i < 3; ++i) {
+        for (int di = 0; di < dims[i]; ++di) {
+          const int row = ids[i]->first + di;
+          (*Jtr)(row) += g[i][di] * r;
+          for (int j = 0; j < 3; ++j)
+            for (int dj = 0; dj < dims[j]; ++dj)
+              JtJ->emplace_back(row, ids[j]->first + dj, g[i][di] * g[j][dj]);
         }
       }
     }
@@ -56,9 +69,12 @@ double residuals(const std::vector<std::array<int, 3>>& tris, const std::vector<
 
 std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
                                 const std::vector<Vec2>& pos, const std::vector<bool>& movable,
-                                double goal_deg, int iterations) {
+                                double goal_deg, int iterations, const std::vector<Vec2>& slide) {
   if (movable.size() != pos.size())
     throw InvalidInput("polish_angles: " + std::to_string(movable.size()) + " movable flags for " +
+                       std::to_string(pos.size()) + " vertices");
+  if (!slide.empty() && slide.size() != pos.size())
+    throw InvalidInput("polish_angles: " + std::to_string(slide.size()) + " slide directions for " +
                        std::to_string(pos.size()) + " vertices");
   if (!(goal_deg > 0.0 && goal_deg < 60.0))
     throw InvalidInput("polish_angles: the goal must be in (0, 60) degrees");
@@ -66,10 +82,17 @@ std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
   for (const auto& tri : tris)
     for (const int v : tri)
       if (v < 0 || v >= nv) throw InvalidInput("polish_angles: vertex index out of range");
-  std::vector<int> unknown(pos.size(), -1);
+  std::vector<Unknown> unknown(pos.size());
   int n = 0;
-  for (int v = 0; v < nv; ++v)
-    if (movable[v]) unknown[v] = n++;
+  for (int v = 0; v < nv; ++v) {
+    if (movable[v]) {
+      unknown[v].first = n;
+      n += 2;
+    } else if (!slide.empty() && slide[v].squaredNorm() > 0.0) {
+      unknown[v] = {n, slide[v].normalized()};
+      n += 1;
+    }
+  }
   std::vector<Vec2> P = pos;
   if (n == 0) return P;
 
@@ -77,13 +100,13 @@ std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
   double energy = residuals(tris, P, unknown, goal, nullptr, nullptr);
   double lambda = 1e-3;
   std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::SparseMatrix<double> A(2 * n, 2 * n);
+  Eigen::SparseMatrix<double> A(n, n);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int it = 0; it < iterations && energy > 0.0; ++it) {
     triplets.clear();
-    Eigen::VectorXd Jtr = Eigen::VectorXd::Zero(2 * n);
+    Eigen::VectorXd Jtr = Eigen::VectorXd::Zero(n);
     residuals(tris, P, unknown, goal, &triplets, &Jtr);
-    for (int i = 0; i < 2 * n; ++i) triplets.emplace_back(i, i, 0.0);  // every diagonal entry
+    for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, 0.0);  // every diagonal entry
     A.setFromTriplets(triplets.begin(), triplets.end());
     const Eigen::VectorXd diag = A.diagonal();
     const double scale = diag.maxCoeff();
@@ -100,8 +123,12 @@ std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
       }
       const Eigen::VectorXd delta = solver.solve(-Jtr);
       std::vector<Vec2> Q = P;
-      for (int v = 0; v < nv; ++v)
-        if (unknown[v] >= 0) Q[v] += delta.segment<2>(2 * unknown[v]);
+      for (int v = 0; v < nv; ++v) {
+        const Unknown& u = unknown[v];
+        if (u.first < 0) continue;
+        Q[v] += u.axis != Vec2::Zero() ? Vec2(delta(u.first) * u.axis)
+                                       : Vec2(delta.segment<2>(u.first));
+      }
       const double e = residuals(tris, Q, unknown, goal, nullptr, nullptr);
       if (e < energy) {
         stepped = true;

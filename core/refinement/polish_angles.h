@@ -18,10 +18,14 @@ namespace morphkit {
 /// @param[in] movable    per vertex, whether it may move (#pos entries)
 /// @param[in] goal_deg   angle in degrees, in (0, 60)
 /// @param[in] iterations most Levenberg-Marquardt steps
+/// @param[in] slide      empty, or per vertex (#pos entries) a direction along which a vertex
+///                       that is not movable may slide (a boundary point on a straight edge;
+///                       zero: it stays); the caller keeps it on its edge
 /// @return the new positions (#pos; the vertices that may not move keep theirs exactly)
 /// @throws InvalidInput on mismatched sizes, an index out of range or a goal outside (0, 60).
 std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
                                 const std::vector<Vec2>& pos, const std::vector<bool>& movable,
-                                double goal_deg, int iterations = 60);
+                                double goal_deg, int iterations = 60,
+                                const std::vector<Vec2>& slide = {});
 
 }  // namespace morphkit

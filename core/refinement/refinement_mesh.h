@@ -95,9 +95,11 @@ public:
   /// mesh copies the first's local shapes, and keeps it only if every triangle stays positive and
   /// that mesh's smallest angle rises. @return whether it was kept.
   bool remap_interior(int from_side);
-  /// Moves every interior vertex of mesh `side` at once by polish_angles() (goal `goal_deg`,
-  /// boundary vertices fixed) and keeps the result only if every triangle stays positive and
-  /// that mesh's smallest angle rises. @return whether it was kept.
+  /// Moves every interior vertex of mesh `side` at once by polish_angles() (goal `goal_deg`),
+  /// each boundary Steiner point sliding along the input edge it lies on (input vertices fixed),
+  /// and keeps the result only if every triangle stays positive, no boundary point comes closer
+  /// than min_spacing() to its neighbour, and that mesh's smallest angle rises.
+  /// @return whether it was kept.
   bool polish_interior(int side, double goal_deg);
   /// Removes the interior Steiner vertex v (index >= num_input_vertices, not on the boundary) by
   /// contracting edge v-u onto u in both meshes, when the result is a valid disk (u and v share

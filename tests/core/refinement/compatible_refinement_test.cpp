@@ -126,18 +126,31 @@ TEST_CASE("compatible_refinement: an easy pair reaches the target") {
 }
 
 TEST_CASE("compatible_refinement: max_edge splits every longer edge") {
-  const MeshCase c = morphkit::test::random_meshes(2, 23).back();
-  CompatibleRefinementOptions options;
-  options.max_edge = 0.3;
-  options.min_angle_deg = 1;  // only the edge limit matters here
-  const auto r = refine_compatible_mesh(c.mesh, options);
-  REQUIRE(check_compatible_mesh(r.mesh).ok);
-  if (r.target_met) {
+  // A limit of a tenth of the longest input edge takes hundreds of splits: more rounds than the
+  // refinement waits for a better mesh, which the splitting must not count against it.
+  for (const MeshCase& c : morphkit::test::random_meshes(3, 23)) {
+    CAPTURE(c.name);
+    double longest = 0.0;
+    for (Eigen::Index f = 0; f < c.mesh.triangles.rows(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const int a = c.mesh.triangles(f, k), b = c.mesh.triangles(f, (k + 1) % 3);
+        longest = std::max({longest, (c.mesh.source.row(a) - c.mesh.source.row(b)).norm(),
+                            (c.mesh.target.row(a) - c.mesh.target.row(b)).norm()});
+      }
+    }
+    CompatibleRefinementOptions options;
+    options.max_edge = longest / 10.0;
+    options.min_angle_deg = 1;  // only the edge limit matters here
+    const auto r = refine_compatible_mesh(c.mesh, options);
+    REQUIRE(check_compatible_mesh(r.mesh).ok);
+    CHECK(r.target_met);
+    CHECK(r.stop_reason == "target met");
+    CHECK(r.splits > 100);
     for (Eigen::Index f = 0; f < r.mesh.triangles.rows(); ++f) {
       for (int k = 0; k < 3; ++k) {
         const int a = r.mesh.triangles(f, k), b = r.mesh.triangles(f, (k + 1) % 3);
-        CHECK((r.mesh.source.row(a) - r.mesh.source.row(b)).norm() <= 0.3);
-        CHECK((r.mesh.target.row(a) - r.mesh.target.row(b)).norm() <= 0.3);
+        CHECK((r.mesh.source.row(a) - r.mesh.source.row(b)).norm() <= options.max_edge);
+        CHECK((r.mesh.target.row(a) - r.mesh.target.row(b)).norm() <= options.max_edge);
       }
     }
   }

@@ -103,6 +103,24 @@ TEST_CASE("polish_angles: angles already above the goal are left alone") {
   CHECK(Q == P);
 }
 
+TEST_CASE("polish_angles: a sliding vertex moves only along its direction") {
+  // Two triangles on the segment (-1, 0)-(1, 0) below the apex (0, 1); the point on the segment
+  // slides along it. Both triangles have all angles of 45 degrees or more only at x = 0.
+  const Tris tris{{0, 1, 3}, {1, 2, 3}};
+  const std::vector<Vec2> P{{-1.0, 0.0}, {0.6, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
+  const std::vector<bool> movable(4, false);
+  const std::vector<Vec2> slide{Vec2::Zero(), {2.0, 0.0}, Vec2::Zero(), Vec2::Zero()};
+  REQUIRE(min_angle(tris, P) < 30.0);
+  const std::vector<Vec2> Q = morphkit::polish_angles(tris, P, movable, 44.9, 60, slide);
+  CAPTURE(Q[1].x());
+  CHECK(Q[1].y() == 0.0);  // exactly on the segment
+  CHECK(std::abs(Q[1].x()) < 0.01);
+  CHECK(min_angle(tris, Q) > 44.9 - 1e-6);
+  for (const int v : {0, 2, 3}) CHECK(Q[v] == P[v]);
+  // Without the direction it cannot move.
+  CHECK(morphkit::polish_angles(tris, P, movable, 44.9) == P);
+}
+
 TEST_CASE("polish_angles: bad arguments throw InvalidInput") {
   const Tris tris = hexagon_fan();
   const std::vector<Vec2> P = hexagon({0.0, 0.0});
@@ -112,4 +130,6 @@ TEST_CASE("polish_angles: bad arguments throw InvalidInput") {
   CHECK_THROWS_AS(morphkit::polish_angles(tris, P, movable, 0.0), morphkit::InvalidInput);
   CHECK_THROWS_AS(morphkit::polish_angles(tris, P, movable, 60.0), morphkit::InvalidInput);
   CHECK_THROWS_AS(morphkit::polish_angles({{0, 1, 9}}, P, movable, 30.0), morphkit::InvalidInput);
+  CHECK_THROWS_AS(morphkit::polish_angles(tris, P, movable, 30.0, 60, std::vector<Vec2>(6)),
+                  morphkit::InvalidInput);
 }

@@ -153,36 +153,56 @@ TEST_CASE("refinement_mesh: smoothing alone stays valid, moves no boundary verte
 }
 
 TEST_CASE(
-    "refinement_mesh: polishing alone stays valid, moves no boundary vertex and raises the "
-    "polished mesh's minimum angle") {
-  int kept = 0;
+    "refinement_mesh: polishing alone stays valid, keeps the boundary on the polygon and raises "
+    "the polished mesh's minimum angle") {
+  int kept = 0, slid = 0;
   for (const MeshCase& c : cases()) {
     RefinementMesh m(c.mesh);
+    add_midpoints(m);
     for (int step = 0; step < 6; ++step)
       m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
+    const int inputs = m.num_vertices() - m.num_steiner();
     for (int side = 0; side < 2; ++side) {
       const CompatibleMesh start = m.mesh();
       const double before = m.min_angle(side), other = m.min_angle(1 - side);
-      const bool polished = m.polish_interior(side, 30.0);
+      // The goal, else a little above the minimum (as refine_compatible_mesh() does).
+      const bool polished =
+          m.polish_interior(side, 30.0) || m.polish_interior(side, std::min(before + 0.5, 59.0));
       kept += polished;
       require_valid(m, c.name);
       const CompatibleMesh end = m.mesh();
-      // Kept only with a higher minimum; the other mesh and every boundary vertex stay as they
-      // were.
+      const Eigen::MatrixXd& was = side == 0 ? start.source : start.target;
+      const Eigen::MatrixXd& is = side == 0 ? end.source : end.target;
+      // Kept only with a higher minimum; the other mesh and every input vertex stay as they
+      // were, and each boundary Steiner point stays on its input edge, in order.
       if (polished)
         REQUIRE(m.min_angle(side) > before);
       else
-        REQUIRE(
-            ((side == 0 ? end.source : end.target) == (side == 0 ? start.source : start.target)));
+        REQUIRE(is == was);
       REQUIRE(m.min_angle(1 - side) == other);
       REQUIRE(((side == 0 ? end.target : end.source) == (side == 0 ? start.target : start.source)));
-      for (const int v : end.boundary) {
-        REQUIRE(end.source.row(v) == start.source.row(v));
-        REQUIRE(end.target.row(v) == start.target.row(v));
+      const int n = static_cast<int>(end.boundary.size());
+      for (int i = 0; i < n; ++i) {
+        const int v = end.boundary[i];
+        if (v < inputs) {
+          REQUIRE(is.row(v) == was.row(v));
+          continue;
+        }
+        int j = i, k = i;
+        while (end.boundary[j] >= inputs) j = (j + n - 1) % n;
+        while (end.boundary[k] >= inputs) k = (k + 1) % n;
+        const Eigen::Vector2d a = is.row(end.boundary[j]), b = is.row(end.boundary[k]);
+        const Eigen::Vector2d p = is.row(v), q = is.row(end.boundary[(i + 1) % n]);
+        const double len2 = (b - a).squaredNorm();
+        REQUIRE(std::abs((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) <= 1e-12 * len2);
+        REQUIRE((p - a).dot(b - a) > 0.0);
+        REQUIRE((q - p).dot(b - a) > 0.0);  // before the next boundary vertex along the edge
+        slid += is.row(v) != was.row(v);
       }
     }
   }
   CHECK(kept > 10);
+  CHECK(slid > 10);
 }
 
 TEST_CASE("refinement_mesh: flips with smoothing stay valid and never lower the minimum angle") {
