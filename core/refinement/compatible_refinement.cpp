@@ -169,7 +169,9 @@ public:
           result_.moves += moves;
           if (flips + moves == 0) break;
         }
-        if (!(score() > best_score)) continue;
+        if (!(score() > best_score) || mesh_.min_angle(0) < floor_[0] ||
+            mesh_.min_angle(1) < floor_[1])
+          continue;  // as in the rounds: each mesh keeps its floor
         best = mesh_;
         best_score = score();
         if (best_score.met()) {
