@@ -10,6 +10,8 @@
 #include "core/errors.h"
 #include "core/refinement/compatible_remesh.h"
 #include "core/refinement/refinement_mesh.h"
+#include "core/refinement/subdivide_compatible_mesh.h"
+#include "core/triangulation/mesh_quality.h"
 
 namespace morphkit {
 namespace {
@@ -348,6 +350,40 @@ private:
 
 }  // namespace
 
+namespace {
+
+// Progress of a later run, never below what an earlier one reached.
+CompatibleRefinementOptions continued(const CompatibleRefinementOptions& options, double reached) {
+  CompatibleRefinementOptions o = options;
+  if (options.progress) {
+    const double floor = std::clamp(reached, 0.0, 1.0);
+    o.progress = [progress = options.progress, floor](double p) { progress(std::max(p, floor)); };
+  }
+  return o;
+}
+
+struct Attempt {
+  CompatibleRefinementResult result;
+  Score score;
+};
+
+// The local run, and if it misses the target (and options.remesh) the run from the remeshed
+// input: the better of the two (on a tie, the one with fewer vertices).
+Attempt refine_twice(const CompatibleMesh& mesh, const CompatibleRefinementOptions& options) {
+  Refiner local(mesh, options, false);
+  Attempt best{local.run(), local.best_score()};
+  if (best.result.target_met || !options.remesh) return best;
+  Refiner remeshing(mesh, continued(options, best.score.worst), true);
+  Attempt other{remeshing.run(), remeshing.best_score()};
+  const bool tie = !(other.score > best.score) && !(best.score > other.score);
+  if (other.score > best.score ||
+      (tie && other.result.mesh.source.rows() < best.result.mesh.source.rows()))
+    return other;
+  return best;
+}
+
+}  // namespace
+
 CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
                                                   const CompatibleRefinementOptions& options) {
   if (!(options.min_angle_deg > 0.0 && options.min_angle_deg < 60.0))
@@ -355,20 +391,33 @@ CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
   if (options.max_steiner < 0) throw InvalidInput("max_steiner must not be negative");
   if (!(options.max_edge >= 0.0)) throw InvalidInput("max_edge must not be negative");
   if (options.max_iterations < 0) throw InvalidInput("max_iterations must not be negative");
-  Refiner local(mesh, options, false);
-  CompatibleRefinementResult result = local.run();
-  if (result.target_met || !options.remesh) return result;
-  CompatibleRefinementOptions second = options;
-  if (options.progress) {
-    const double floor = std::clamp(local.best_score().worst, 0.0, 1.0);
-    second.progress = [&options, floor](double p) { options.progress(std::max(p, floor)); };
+  if (options.subdivisions < 0) throw InvalidInput("subdivisions must not be negative");
+  Attempt best = refine_twice(mesh, options);
+  // Where the target is missed, the operations have settled for this connectivity: the best
+  // mesh subdivided keeps its angles and gives them four times the triangles to work with.
+  // Each floor is the input's, as in every run (the subdivided mesh's own may lie a rounding
+  // error below it).
+  const long n = mesh.source.rows() - mesh.num_input_vertices;
+  const long budget = n + options.max_steiner;
+  const MeshQuality input = mesh_quality(mesh);
+  for (int level = 1;
+       level <= options.subdivisions && !best.result.target_met && !options.keep_boundary;
+       ++level) {
+    const CompatibleMesh fine = subdivide_compatible_mesh(best.result.mesh);
+    const long steiner = fine.source.rows() - fine.num_input_vertices;
+    if (steiner > budget) break;
+    CompatibleRefinementOptions o = continued(options, best.score.worst);
+    o.max_steiner = static_cast<int>(budget - steiner);
+    Attempt next = refine_twice(fine, o);
+    const MeshQuality q = mesh_quality(next.result.mesh);
+    const bool floors =
+        q.source.min_angle >= std::min(input.source.min_angle, best.result.target_angle[0]) &&
+        q.target.min_angle >= std::min(input.target.min_angle, best.result.target_angle[1]);
+    if (!(next.score > best.score) || !floors) break;
+    next.result.subdivisions = level;
+    best = std::move(next);
   }
-  Refiner remeshing(mesh, second, true);
-  CompatibleRefinementResult other = remeshing.run();
-  const Score a = remeshing.best_score(), b = local.best_score();
-  const bool tie = !(a > b) && !(b > a);
-  if (a > b || (tie && other.mesh.source.rows() < result.mesh.source.rows())) return other;
-  return result;
+  return best.result;
 }
 
 }  // namespace morphkit

@@ -28,6 +28,11 @@ struct CompatibleRefinementOptions {
   /// remeshing (remesh_compatible()) of the input and keep the better of the two results.
   /// Default true.
   bool remesh = true;
+  /// When the target is still missed, refine the best mesh again after midpoint subdivision
+  /// (subdivide_compatible_mesh(): the same angles, four times the triangles), up to this many
+  /// times while it raises the result and the Steiner budget allows; never under keep_boundary.
+  /// Default 1.
+  int subdivisions = 1;
   /// Optional progress callback, fraction in [0, 1].
   std::function<void(double)> progress;
 };
@@ -43,6 +48,7 @@ struct CompatibleRefinementResult {
   double compatible_corner_limit = 0.0;  ///< of the pair, degrees (RefinementMesh)
   bool target_met = false;    ///< both meshes reach their target angle (and max_edge holds)
   bool remeshed = false;      ///< the result comes from the run that started with remeshing
+  int subdivisions = 0;       ///< times the result's run started from a subdivided best mesh
   int flips = 0;              ///< edge flips applied
   int splits = 0;             ///< edge midpoints inserted (interior and boundary)
   int boundary_splits = 0;    ///< of which on boundary edges
@@ -66,7 +72,9 @@ struct CompatibleRefinementResult {
 /// angle-to-target ratios, then their sum) is returned. If that misses the target and
 /// `remesh` is set, the same runs again from remesh_compatible() of the input (a connectivity
 /// made for both meshes at once), and the better result is returned (on a tie, the one with
-/// fewer Steiner points).
+/// fewer Steiner points). If the target is still missed, both runs start again from the better
+/// result subdivided (subdivide_compatible_mesh()), up to `subdivisions` times, and that result
+/// is kept while it is better and each mesh keeps its floor.
 /// Every 20 rounds every vertex is smoothed (two sweeps) and every edge flipped, and the mesh
 /// further below its target may also be re-placed whole by the mean
 /// value coordinates of the other (thesis 3.3.2), kept only if valid and better. The free
@@ -79,7 +87,8 @@ struct CompatibleRefinementResult {
 /// vertices of the input keep their indices (input boundary vertices never move, the others may);
 /// the run is deterministic.
 /// @throws InvalidInput if `mesh` fails check_compatible_mesh() or an option is out of range
-///   (min_angle_deg outside (0, 60), negative max_steiner, max_edge or max_iterations).
+///   (min_angle_deg outside (0, 60), negative max_steiner, max_edge, max_iterations or
+///   subdivisions).
 CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
                                                   const CompatibleRefinementOptions& options = {});
 

@@ -38,7 +38,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   set(D @DATA@)
   atomic_test(ct-triangulate mesh.json ${D}/silhouettes/human.png ${D}/silhouettes/airplane.png
               --vertices 64 -o @OUT@/mesh.json)
-  atomic_test(ct-refine refined.json ${D}/arap-interp/human_airplane.json -o @OUT@/refined.json)
+  atomic_test(ct-refine refined.json ${D}/arap-interp/human_airplane.json --subdivisions 0
+              -o @OUT@/refined.json)
   atomic_test(ct-eval eval.json ${D}/arap-interp/human_airplane.json --per-triangle
               -o @OUT@/eval.json)
   atomic_test(arap-interp frames.json ${D}/arap-interp/human_airplane.json --frames 10

@@ -15,7 +15,7 @@ cli_test(${cr} "refines comb vs star"
   CHECK2 report @OUT@/report.json tool=\"ct-refine\" valid=true stop_reason target_met
          source.min_angle target.min_angle source.corner_limit target.corner_limit
          input.source.min_angle stats.flips stats.splits stats.collapses stats.moves stats.polishes steiner_points
-         compatible_corner_limit remeshed seconds)
+         compatible_corner_limit remeshed subdivisions seconds)
 cli_test(${cr} "mesh from stdin to stdout" STDIN ${R}/l_notched.json ARGS - STDOUT nonempty
   CHECK1 mesh @STDOUT@ --input-vertices 6)
 cli_test(${cr} "--keep-boundary adds no boundary point"
@@ -29,11 +29,18 @@ cli_test(${cr} "the second run from a remeshing meets what the local operations 
        --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json
   CHECK2 report @OUT@/report.json remeshed=true target_met=true)
-cli_test(${cr} "--no-remesh: only the local operations"
-  ARGS ${R}/regression_sliver_split.json --max-iterations 20 --no-remesh -o @OUT@/mesh.json
-       --report @OUT@/report.json
+cli_test(${cr} "--no-remesh --subdivisions 0: only the local operations"
+  ARGS ${R}/regression_sliver_split.json --max-iterations 20 --no-remesh --subdivisions 0
+       -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json
-  CHECK2 report @OUT@/report.json remeshed=false target_met=false)
+  CHECK2 report @OUT@/report.json remeshed=false subdivisions=0 target_met=false)
+# The same 20 local rounds from that result subdivided meet the target.
+cli_test(${cr} "--subdivisions: the run from the subdivided mesh meets what they miss"
+  ARGS ${R}/regression_sliver_split.json --max-iterations 20 --no-remesh --subdivisions 2
+       -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json
+  CHECK2 report @OUT@/report.json remeshed=false subdivisions=1 target_met=true)
+cli_test(${cr} "usage: --subdivisions out of range" RC 2 ARGS ${R}/l_notched.json --subdivisions 9)
 cli_test(${cr} "deterministic with the second run from a remeshing"
   ARGS ${R}/regression_sliver_split.json --max-iterations 20 REPEAT @STDOUT@)
 cli_test(${cr} "--max-steiner 0 adds no vertex"

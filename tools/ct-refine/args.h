@@ -55,6 +55,12 @@ inline void add_args(CLI::App& app, Args& a) {
   app.add_flag("!--no-remesh", a.refine.remesh,
                "When the local operations miss the target, do not retry from a compatible "
                "isotropic remeshing");
+  app.add_option("--subdivisions", a.refine.subdivisions,
+                 "When the target is missed, refine again from the best mesh subdivided "
+                 "(every edge split at its midpoint), up to N times; 0 = never")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 8));
   app.add_option("--report", a.report, "Write metrics (angles, operations, stop reason) as JSON")
       ->type_name("FILE")
       ->check(output_file());

@@ -51,6 +51,7 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
   report.set("target_met", r.target_met);
   report.set("stop_reason", r.stop_reason);
   report.set("remeshed", r.remeshed);
+  report.set("subdivisions", r.subdivisions);
   report.set("stats.flips", r.flips);
   report.set("stats.splits", r.splits);
   report.set("stats.boundary_splits", r.boundary_splits);

@@ -156,6 +156,39 @@ TEST_CASE("compatible_refinement: max_edge splits every longer edge") {
   }
 }
 
+TEST_CASE("compatible_refinement: subdivision raises what the runs alone left") {
+  // A target these small meshes miss in a few rounds: the subdivided best mesh gives the
+  // operations room, and its result is kept only if it beats the one without.
+  CompatibleRefinementOptions options;
+  options.min_angle_deg = 40;
+  options.max_iterations = 20;
+  int subdivided = 0;
+  for (const MeshCase& c : morphkit::test::random_meshes(12, 29)) {
+    CAPTURE(c.name);
+    options.subdivisions = 0;
+    const auto without = refine_compatible_mesh(c.mesh, options);
+    CHECK(without.subdivisions == 0);
+    options.subdivisions = 1;
+    require_guarantees(c, options);
+    const auto with = refine_compatible_mesh(c.mesh, options);
+    const double a = std::min(min_angle_of(without.mesh, 0), min_angle_of(without.mesh, 1));
+    const double b = std::min(min_angle_of(with.mesh, 0), min_angle_of(with.mesh, 1));
+    if (with.subdivisions == 0) {
+      CHECK(with.mesh.source == without.mesh.source);
+      CHECK(with.mesh.triangles == without.mesh.triangles);
+    } else {
+      ++subdivided;
+      CHECK(with.subdivisions == 1);
+      CHECK(b >= a);
+      CHECK(with.mesh.source.rows() > without.mesh.source.rows());
+    }
+    options.keep_boundary = true;
+    CHECK(refine_compatible_mesh(c.mesh, options).subdivisions == 0);
+    options.keep_boundary = false;
+  }
+  CHECK(subdivided >= 3);
+}
+
 TEST_CASE("compatible_refinement: bad input and bad options throw InvalidInput") {
   CompatibleMesh mesh = morphkit::test::random_meshes(1).front().mesh;
   CompatibleRefinementOptions options;
@@ -163,6 +196,9 @@ TEST_CASE("compatible_refinement: bad input and bad options throw InvalidInput")
   CHECK_THROWS_AS(refine_compatible_mesh(mesh, options), morphkit::InvalidInput);
   options = {};
   options.max_steiner = -1;
+  CHECK_THROWS_AS(refine_compatible_mesh(mesh, options), morphkit::InvalidInput);
+  options = {};
+  options.subdivisions = -1;
   CHECK_THROWS_AS(refine_compatible_mesh(mesh, options), morphkit::InvalidInput);
   mesh.target.conservativeResize(mesh.target.rows() - 1, 2);
   CHECK_THROWS_AS(refine_compatible_mesh(mesh, {}), morphkit::InvalidInput);
