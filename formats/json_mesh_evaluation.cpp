@@ -95,6 +95,12 @@ void write_mesh_evaluation_json(std::ostream& out, const MeshEvaluation& e,
   root["edge_deformation"]["histogram"] = histogram(e.edge_deformation_stats);
   root["area_ratio"]["histogram"] = histogram(e.area_ratio);
   root["angle_change"]["histogram"] = histogram(e.angle_change);
+  if (e.modulus_bound) {
+    Json& b = root["modulus_bound"];
+    b["distortion"] = rounded(e.modulus_bound->distortion);
+    b["vertices"] = e.modulus_bound->vertices;
+    b["angle"] = rounded(e.modulus_bound->angle_deg);
+  }
   if (per_triangle) {
     Json list = Json::array();
     for (const double v : e.edge_deformation) list.push_back(rounded(v));

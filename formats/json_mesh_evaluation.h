@@ -17,7 +17,8 @@ std::vector<std::pair<std::string, double>> mesh_evaluation_metrics(const MeshEv
 
 /// Writes the metrics JSON of ct-eval (docs/formats.md, "type": "mesh_evaluation",
 /// "version": 1): the metrics above nested by their dots, and per distribution its "histogram"
-/// {"bin_width", "counts"}; with `per_triangle`, also the E of every triangle. Numbers rounded to
+/// {"bin_width", "counts"}; when e.modulus_bound is set, "modulus_bound" {"distortion",
+/// "vertices", "angle"}; with `per_triangle`, also the E of every triangle. Numbers rounded to
 /// 10 significant digits; fixed key order.
 void write_mesh_evaluation_json(std::ostream& out, const MeshEvaluation& e,
                                 const std::string& input_file, bool per_triangle = false);

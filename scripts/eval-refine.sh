@@ -14,7 +14,9 @@
 #   -S   skip scripts/setup.sh and use the tools already built
 # The targets are min(-a, corner limit of the mesh, compatible corner limit of the pair), as in
 # ct-refine(1); the totals also count them with the per-mesh corner limits alone.
-# Prints one row per pair and the totals; exits 1 if any pair fails or a refined mesh is invalid.
+# Prints one row per pair and the totals, then for the corpus pairs the modulus bound of
+# ct-eval(1) (what no compatible mesh reaches); exits 1 if any pair fails or a refined mesh is
+# invalid.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -34,7 +36,7 @@ while getopts "n:a:e:x:t:kSh" opt; do
     t) read -r -a tri_extra <<<"$OPTARG" ;;
     k) keep=1 ;;
     S) setup=0 ;;
-    *) sed -n '3,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    *) sed -n '3,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -46,6 +48,7 @@ build="${MORPHKIT_BUILD_DIR:-build}"
 triangulate="$build/bin/ct-triangulate"
 refine="$build/bin/ct-refine"
 check="$build/tests/cli/cli-check"
+evaluate="$build/bin/ct-eval"
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/eval-refine.XXXXXX")"
 if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
@@ -93,18 +96,24 @@ for entry in "${inputs[@]}"; do
   fi
   valid=no
   if ((rc == 0)) && "$check" mesh "$work/$name.refined.json" >>"$work/$name.err" 2>&1; then valid=yes; fi
+  # The corpus pairs are small enough for the modulus bound (ct-eval(1)).
+  if [[ $valid == yes && "$name" == corpus-* ]]; then
+    "$evaluate" "$work/$name.refined.json" --modulus-bound -o "$work/$name.bound.json" \
+      2>>"$work/$name.err" || rm -f "$work/$name.bound.json"
+  fi
   set -e
   printf '%s\t%s\t%s\t%s\n' "$name" "$rc" "$valid" "$work/$name" >>"$work/results.tsv"
 done
 
 status=0
 python3 - "$work/results.tsv" "$angle" "$vertices" <<'PY' || status=$?
-import json, sys
+import json, os, sys
 
 target = float(sys.argv[2])
-rows, failures = [], []
+rows, failures, base_of = [], [], {}
 for line in open(sys.argv[1]):
     name, rc, valid, base = line.rstrip("\n").split("\t")
+    base_of[name] = base
     if rc == "0" and valid == "yes":
         rows.append((name, json.load(open(base + ".tri.json")), json.load(open(base + ".ref.json"))))
     else:
@@ -146,6 +155,25 @@ for name, tri, ref in rows:
           f"{ref['seconds']:>7.3f}")
 for name, rc, message in failures:
     print(f"{name:<26} {'NO':<5} (exit {rc}) {message}")
+
+# What no compatible mesh can reach (ct-eval --modulus-bound), next to what the refinement got.
+bounds = []
+for name, tri, ref in rows:
+    path = base_of[name] + ".bound.json"
+    if os.path.exists(path):
+        b = json.load(open(path))["modulus_bound"]
+        bounds.append((name, min(ref["source"]["min_angle"], ref["target"]["min_angle"]), b))
+if bounds:
+    print()
+    print("modulus bound (ct-eval --modulus-bound on the refined mesh; pairs of at most 32 input "
+          "vertices): no compatible mesh has all angles >= bound")
+    print(f"{'pair':<26} {'min after':>9} {'bound':>6} {'K >=':>8}  vertices")
+    for name, got, b in bounds:
+        print(f"{name:<26} {got:>9.2f} {b['angle']:>6.1f} {b['distortion']:>8.1f}  "
+              + " ".join(str(v) for v in b["vertices"]))
+    impossible = [n for n, got, b in bounds if b["angle"] <= 10.0]
+    print(f"pairs where no compatible mesh reaches 10 degrees: {len(impossible)}"
+          + (f" ({', '.join(impossible)})" if impossible else ""))
 
 n = len(rows) + len(failures)
 print()

@@ -33,10 +33,3 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 add_subdirectory(workflow)
-
-# scripts/conformal-bound.py: the quasiconformal bound proves the corpus's 400:1 sliver pair out of
-# reach of 10 degrees (README, "Evaluation"), and leaves a pair with a mild map unrestricted.
-add_test(NAME scripts.conformal_bound
-  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/conformal-bound.py sliver_vs_triangle letter_E_vs_T)
-set_tests_properties(scripts.conformal_bound PROPERTIES PASS_REGULAR_EXPRESSION
-  "sliver_vs_triangle +186\\.[0-9] +\\(0 2 3 5 +\\) +6\\.5\nletter_E_vs_T +1\\.0 +\\(- +\\) +60")

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "core/triangulation/compatible_mesh.h"
 #include "core/triangulation/mesh_quality.h"
+#include "core/triangulation/modulus_angle_bound.h"
 
 namespace morphkit {
 
@@ -33,6 +35,9 @@ struct MeshEvaluation {
   Distribution area_ratio;
   /// Per triangle corner, |target angle - source angle| in degrees. Histogram over [0, 180].
   Distribution angle_change;
+  /// The bound on any compatible mesh of these boundaries (modulus_angle_bound()); not computed
+  /// by evaluate_mesh() (it costs C(N, 4) solves): the caller sets it (ct-eval --modulus-bound).
+  std::optional<ModulusAngleBound> modulus_bound;
 };
 
 /// Options of evaluate_mesh().

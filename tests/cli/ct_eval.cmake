@@ -38,6 +38,13 @@ cli_test(${ce} "picture coloured by the edge deformation E"
 cli_test(${ce} "usage: unknown --color-by" RC 2
   ARGS ${R}/comb_star.json --picture @OUT@/x.png --color-by beauty STDERR_REGEX "color-by")
 cli_test(${ce} "deterministic" ARGS ${R}/comb_star.json REPEAT @STDOUT@)
+cli_test(${ce} "--modulus-bound writes the bound"
+  ARGS ${R}/comb_star.json --modulus-bound -o @OUT@/metrics.json
+  CHECK1 report @OUT@/metrics.json modulus_bound.distortion modulus_bound.vertices
+         modulus_bound.angle)
+cli_test(${ce} "--modulus-bound refuses more than 32 input vertices" RC 3 OUT_EMPTY
+  ARGS @DATA@/arap-interp/human_airplane.json --modulus-bound -o @OUT@/metrics.json
+  STDERR_REGEX "human_airplane\\.json: .*at most 32")
 
 foreach(bad flipped_triangle index_out_of_range mismatched_counts not_a_disk malformed)
   cli_test(${ce} "bad mesh: ${bad}" RC 3 OUT_EMPTY

@@ -23,6 +23,7 @@ struct Args {
   std::string color_by = "angle";  ///< --color-by: picture colours, "angle" or "distortion" (E)
   std::string histogram;     ///< --histogram: PNG of the E distribution
   bool per_triangle = false; ///< --per-triangle: E of every triangle in the JSON
+  bool modulus_bound = false;  ///< --modulus-bound: the bound of modulus_angle_bound()
   MeshEvaluationOptions evaluation;
   int verbosity = 0;
 };
@@ -66,6 +67,9 @@ inline void add_args(CLI::App& app, Args& a) {
       ->capture_default_str()
       ->check(CLI::Range(1e-9, 1e9));
   app.add_flag("--per-triangle", a.per_triangle, "Also list E of every triangle in the JSON");
+  app.add_flag("--modulus-bound", a.modulus_bound,
+               "Also bound the smallest angle that any compatible mesh of these two boundaries "
+               "can reach, from quadrilateral moduli (at most 32 input vertices)");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
     if ((a.output == "-") + (a.picture == "-") + (a.histogram == "-") > 1) {

@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/triangulation/mesh_evaluation.h"
+#include "core/triangulation/modulus_angle_bound.h"
 #include "formats/histogram_picture.h"
 #include "formats/json_mesh_evaluation.h"
 #include "formats/mesh_picture.h"
@@ -24,7 +25,19 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh mesh = read_compatible_mesh_file(a.input, &provenance);
-  const MeshEvaluation e = evaluate_mesh(mesh, a.evaluation);
+  MeshEvaluation e = evaluate_mesh(mesh, a.evaluation);
+  if (a.modulus_bound) {
+    try {
+      e.modulus_bound = modulus_angle_bound(mesh);
+    } catch (const InvalidInput& x) {
+      throw InvalidInput((a.input == "-" ? std::string("<stdin>") : a.input) + ": " + x.what());
+    }
+    const ModulusAngleBound& b = *e.modulus_bound;
+    log.info("modulus bound: K >= " + std::to_string(b.distortion) + " (input vertices " +
+             std::to_string(b.vertices[0]) + " " + std::to_string(b.vertices[1]) + " " +
+             std::to_string(b.vertices[2]) + " " + std::to_string(b.vertices[3]) +
+             "): no compatible mesh has all angles >= " + std::to_string(b.angle_deg) + " degrees");
+  }
   const auto metrics = mesh_evaluation_metrics(e);
   std::vector<Requirement> requirements;
   for (const std::string& text : a.require) {
