@@ -348,10 +348,6 @@ private:
   int steiner_budget_ = 0;
 };
 
-}  // namespace
-
-namespace {
-
 // Progress of a later run, never below what an earlier one reached.
 CompatibleRefinementOptions continued(const CompatibleRefinementOptions& options, double reached) {
   CompatibleRefinementOptions o = options;
