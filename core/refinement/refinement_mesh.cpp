@@ -551,29 +551,29 @@ bool RefinementMesh::polish_interior(int side, double goal_deg) {
   const auto& P = pos_[side];
   std::vector<bool> movable(num_vertices());
   for (int v = 0; v < num_vertices(); ++v) movable[v] = !on_boundary_[v];
-  // Boundary Steiner points slide along the input edge they lie on, from corner c0 to c1.
+  // Boundary Steiner points slide along the input edge they lie on, from its first corner
+  // (start) along slide, the vector to its second corner.
   const int n = static_cast<int>(boundary_.size());
   std::vector<Vec2> slide(num_vertices(), Vec2::Zero());
-  std::vector<std::array<int, 2>> edge(num_vertices(), {-1, -1});
+  std::vector<int> start(num_vertices(), -1);
   for (int i = 0; i < n; ++i) {
     const int v = boundary_[i];
     if (v < num_input_) continue;
     int j = i, k = i;
     while (boundary_[j] >= num_input_) j = (j + n - 1) % n;
     while (boundary_[k] >= num_input_) k = (k + 1) % n;
-    edge[v] = {boundary_[j], boundary_[k]};
+    start[v] = boundary_[j];
     slide[v] = P[boundary_[k]] - P[boundary_[j]];
   }
   std::vector<Vec2> moved = polish_angles(tris_, P, movable, goal_deg, 60, slide);
   for (int v = 0; v < num_vertices(); ++v) {
-    if (edge[v][0] < 0 || moved[v] == P[v]) continue;
-    const Vec2 c0 = P[edge[v][0]], d = P[edge[v][1]] - c0;
+    if (start[v] < 0 || moved[v] == P[v]) continue;
+    const Vec2 c0 = P[start[v]], d = slide[v];
     moved[v] = c0 + (moved[v] - c0).dot(d) / d.squaredNorm() * d;  // back onto the edge line
   }
   for (int i = 0; i < n; ++i) {
     const int a = boundary_[i], b = boundary_[(i + 1) % n];
-    if ((edge[a][0] >= 0 || edge[b][0] >= 0) &&
-        !((moved[b] - moved[a]).norm() >= min_spacing_[side]))
+    if ((start[a] >= 0 || start[b] >= 0) && !((moved[b] - moved[a]).norm() >= min_spacing_[side]))
       return false;  // a boundary point slid into its neighbour
   }
   return replace_if_better(side, std::move(moved));
