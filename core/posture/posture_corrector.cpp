@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@
 namespace morphkit {
 
 PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOptions& options)
-    : model_(std::move(model)), options_(options) {
+    : model_(std::move(model)), options_(options), subject_(bone_lengths(model_.reference)) {
   if (model_.joints.size() != static_cast<std::size_t>(kJointCount)) {
     throw InvalidInput("posture model has " + std::to_string(model_.joints.size()) +
                        " joints, not 20");
@@ -132,6 +133,12 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
         calibration_sum_[j] += l[j], ++calibration_count_[j];
     }
   }
+  if (options_.subject_lengths) {
+    Eigen::Matrix<bool, kJointCount, 1> tracked;
+    tracked[0] = false;
+    for (int j = 1; j < kJointCount; ++j) tracked[j] = st[j] == 2 && st[kJointParent[j]] == 2;
+    subject_.add(bone_lengths(k), tracked);
+  }
   const BoneLengths reference = bone_lengths(model_.reference);
   BoneLengths l0 = reference;
   if (!options_.reference_lengths) {
@@ -195,8 +202,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
           std::max(sum, 1e-12);
       confidence_variance = 1 / std::max(precision, 1e-300);
     }
-    if (options_.incremental && gp &&
-        out.reliability[j] >= options_.incremental_reliability &&
+    if (options_.incremental && gp && out.reliability[j] >= options_.incremental_reliability &&
         confidence_variance <= options_.incremental_variance &&
         model_.joints[j].append(x, y, options_.new_region_similarity,
                                 options_.max_region_samples) >= 0) {
@@ -206,6 +212,14 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   if (temporal) temporal_seen_ = true;
   if (out.appended > 0) model_.options.incremental = true;
   appended_ += out.appended;
+  if (options_.subject_lengths) {
+    // The posture M in the reference body, moved to the subject's: each joint by how much its
+    // place along the bone chain changes with the lengths, so that M is kept as it is when the
+    // subject is built like the reference (a retarget alone would re-chain M's bone directions
+    // and carry the error of one joint down to its children).
+    const BoneLengths subject = subject_.estimate();
+    if (subject != reference) M += retarget(M, subject) - retarget(M, reference);
+  }
   out.skeleton = t.invert(M);
 
   raw_.push_back(k);

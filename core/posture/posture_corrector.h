@@ -7,6 +7,7 @@
 #include "core/posture/nearest_neighbour_offsets.h"
 #include "core/posture/posture_energy.h"
 #include "core/posture/posture_model.h"
+#include "core/posture/subject_bone_lengths.h"
 
 namespace morphkit {
 
@@ -33,8 +34,8 @@ struct PostureCorrectorOptions {
   /// unless its tracking state's s_O is large; 1e-4 (1 cm) kept out exactly the joints a
   /// missing motion needs learnt (docs/man/posture-correct.md).
   double incremental_variance = 0.01;
-  double new_region_similarity = 1e-3;   ///< w_similar: below it a new local model starts
-  int max_region_samples = 100;          ///< a local model takes no more samples past this
+  double new_region_similarity = 1e-3;  ///< w_similar: below it a new local model starts
+  int max_region_samples = 100;         ///< a local model takes no more samples past this
   /// Weigh the terms of eq. 5.22 per joint by their precisions (posture_energy.h): the spatial
   /// term by 1 / (GP predictive variance + noise), the temporal term by 1 / a running mean of
   /// |y_T - mu|^2, the reliability term by r^2 / s_O, s_O the error variance of a Kinect joint
@@ -50,6 +51,12 @@ struct PostureCorrectorOptions {
   /// undamped velocity, fed back from the corrected frames, overshoots where a limb turns; 0.25
   /// was chosen on the tuning seeds of scripts/eval-posture.sh (docs/man/posture-correct.md).
   double temporal_damping = 0.25;
+  /// The corrected skeleton takes the subject's own bone lengths (SubjectBoneLengths: the
+  /// tracked lengths so far, shrunk toward the model's reference body scaled to the subject's
+  /// size), not the reference (the training subjects'). Model space stays the reference body
+  /// (the GP inputs are retargeted to it); only the output is retargeted to the subject. false:
+  /// the output keeps the reference lengths (the thesis' model space).
+  bool subject_lengths = true;
 };
 
 /// One corrected frame.
@@ -87,12 +94,13 @@ private:
   std::vector<NearestNeighbourOffsets> baselines_;
   BoneLengths calibration_sum_ = BoneLengths::Zero();
   BoneLengths calibration_count_ = BoneLengths::Zero();
-  std::deque<Skeleton> raw_;          // last two filled Kinect frames, camera space
-  std::deque<Skeleton> corrected_;    // last two corrected frames, camera space
+  SubjectBoneLengths subject_;
+  std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space
+  std::deque<Skeleton> corrected_;  // last two corrected frames, camera space
   // Per tracking state (0 tracked or not tracked, 1 inferred) and joint: the median squared
   // training offset / 2.366, m^2.
   Reliability observation_variance_[2];
-  Reliability temporal_variance_;     // per joint: running mean of |y_T - mu|^2 / 3, m^2
+  Reliability temporal_variance_;  // per joint: running mean of |y_T - mu|^2 / 3, m^2
   bool temporal_seen_ = false;
   int frames_ = 0;
   int appended_ = 0;

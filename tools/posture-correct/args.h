@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/posture/holt_filter.h"
+#include "core/posture/one_euro_filter.h"
 #include "core/posture/posture_corrector.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
@@ -14,8 +16,11 @@
 
 namespace morphkit::tools::posture_correct {
 
+/// A model-free filter instead of the posture model (--method holt, one-euro).
+enum class Filter { kNone, kHolt, kOneEuro };
+
 struct Args {
-  std::string model;              ///< MODEL.json (positional)
+  std::string model;              ///< MODEL.json (positional; none with a filter)
   std::string kinect = "-";       ///< KINECT.csv (positional, default stdin)
   std::string output = "-";       ///< -o: corrected skeleton CSV
   std::string report;             ///< --report: summary JSON; "" writes none
@@ -24,13 +29,17 @@ struct Args {
   bool thesis_weights = false;    ///< --thesis-weights: eq. 5.10-5.13 mixture weights
   bool fixed_weights = false;     ///< --fixed-weights: no per-joint precisions
   PostureCorrectorOptions corrector;
+  std::string method = "gp";  ///< --method
+  Filter filter = Filter::kNone;
+  HoltFilterOptions holt;         ///< --holt-smoothing, ... (the SDK's default preset)
+  OneEuroFilterOptions one_euro;  ///< --min-cutoff, --beta, --derivative-cutoff
   int verbosity = 0;
 };
 
 inline void add_args(CLI::App& app, Args& a) {
   PostureCorrectorOptions& c = a.corrector;
-  app.add_option("MODEL", a.model, "Posture model JSON from posture-train")
-      ->required()
+  app.add_option("MODEL", a.model,
+                 "Posture model JSON from posture-train (none with --method holt or one-euro)")
       ->check(input_file());
   app.add_option("KINECT", a.kinect, "Kinect skeleton CSV (- is stdin, the default)")
       ->check(input_file());
@@ -63,13 +72,41 @@ inline void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_flag("--thesis-weights", a.thesis_weights,
                "Weigh the L local models by the similarity of eqs. 5.10-5.13");
-  app.add_option("--method", c.spatial, "Spatial prediction: gp, or a baseline: mean-offset, knn")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, SpatialPredictor>{{"gp", SpatialPredictor::kGp},
-                                                  {"mean-offset", SpatialPredictor::kMeanOffset},
-                                                  {"knn", SpatialPredictor::kNearestNeighbours}},
-          CLI::ignore_case))
-      ->default_str("gp");
+  app.add_option("--method", a.method,
+                 "gp (the model's local GPs), a model baseline: mean-offset, knn, or a filter "
+                 "without a model: holt (Kinect SDK smoothing), one-euro")
+      ->check(CLI::IsMember({"gp", "mean-offset", "knn", "holt", "one-euro"}, CLI::ignore_case))
+      ->capture_default_str();
+  app.add_option("--holt-smoothing", a.holt.smoothing, "--method holt: fSmoothing")
+      ->check(CLI::Range(0.0, 0.999))
+      ->capture_default_str();
+  app.add_option("--holt-correction", a.holt.correction, "--method holt: fCorrection")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--holt-prediction", a.holt.prediction, "--method holt: fPrediction, frames")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  app.add_option("--holt-jitter-radius", a.holt.jitter_radius,
+                 "--method holt: fJitterRadius, metres")
+      ->check(CLI::Range(1e-6, 10.0))
+      ->capture_default_str();
+  app.add_option("--holt-max-deviation", a.holt.max_deviation,
+                 "--method holt: fMaxDeviationRadius, metres")
+      ->check(CLI::Range(1e-6, 10.0))
+      ->capture_default_str();
+  app.add_option("--min-cutoff", a.one_euro.min_cutoff, "--method one-euro: cutoff at rest, Hz")
+      ->check(CLI::Range(1e-6, 1000.0))
+      ->capture_default_str();
+  app.add_option("--beta", a.one_euro.beta, "--method one-euro: cutoff increase per m/s, Hz")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--derivative-cutoff", a.one_euro.derivative_cutoff,
+                 "--method one-euro: cutoff of the speed estimate, Hz")
+      ->check(CLI::Range(1e-6, 1000.0))
+      ->capture_default_str();
+  app.add_option("--rate", a.one_euro.rate, "--method one-euro: frames per second")
+      ->check(CLI::Range(1e-3, 1e6))
+      ->capture_default_str();
   app.add_option("--neighbours", c.neighbours, "k of --method knn")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -77,6 +114,8 @@ inline void add_args(CLI::App& app, Args& a) {
                  "Frames whose tracked bone lengths calibrate the kinematic reliability")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  app.add_flag("--reference-output{false}", c.subject_lengths,
+               "Keep the model's reference bone lengths in the output, not the subject's");
   app.add_flag("--reference-lengths", c.reference_lengths,
                "Calibrate with the model's reference bone lengths instead");
   app.add_flag("--incremental", c.incremental,
@@ -105,6 +144,27 @@ inline void add_args(CLI::App& app, Args& a) {
       ->check(output_file());
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
+    const std::string method = CLI::detail::to_lower(a.method);
+    a.filter = method == "holt"       ? Filter::kHolt
+               : method == "one-euro" ? Filter::kOneEuro
+                                      : Filter::kNone;
+    if (a.filter != Filter::kNone) {
+      // The one positional is the Kinect CSV.
+      if (!a.model.empty() && a.kinect != "-") {
+        throw CLI::ValidationError("MODEL", "--method " + method + " takes no model");
+      }
+      if (!a.model.empty()) a.kinect = a.model;
+      a.model.clear();
+      if (a.with_reliability || a.corrector.incremental || !a.save_model.empty()) {
+        throw CLI::ValidationError("--method " + method,
+                                   "no --with-reliability, --incremental or --save-model");
+      }
+    } else if (a.model.empty()) {
+      throw CLI::ValidationError("MODEL", "is required (unless --method holt or one-euro)");
+    }
+    a.corrector.spatial = method == "mean-offset" ? SpatialPredictor::kMeanOffset
+                          : method == "knn"       ? SpatialPredictor::kNearestNeighbours
+                                                  : SpatialPredictor::kGp;
     if (a.model == "-" && a.kinect == "-") {
       throw CLI::ValidationError("MODEL, KINECT", "at most one input can be - (stdin)");
     }

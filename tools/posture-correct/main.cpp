@@ -18,8 +18,35 @@ namespace {
 
 constexpr const char* kTool = "posture-correct";
 
+// --method holt / one-euro: the stream through a model-free filter.
+template <class F>
+int run_filter(const Args& a, F filter, const Log& log) {
+  SkeletonCsvReader reader(a.kinect, /*allow_nan=*/true);
+  long frames = 0;
+  write_file_atomically(a.output, [&](std::ostream& out) {
+    SkeletonCsvWriter writer(out, false, false, /*flush_rows=*/true);
+    SkeletonRow row;
+    while (reader.next(&row)) {
+      row.skeleton = filter.filter(row.skeleton, row.states);
+      writer.write(row);
+      ++frames;
+    }
+  });
+  log.info("filtered " + std::to_string(frames) + " frames (" + a.method + ")");
+  if (!a.report.empty()) {
+    Report r;
+    r.set("tool", kTool);
+    r.set("frames", frames);
+    r.set("options.method", a.method);
+    write_file_atomically(a.report, [&](std::ostream& o) { o << r.to_json(); });
+  }
+  return 0;
+}
+
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
+  if (a.filter == Filter::kHolt) return run_filter(a, HoltFilter(a.holt), log);
+  if (a.filter == Filter::kOneEuro) return run_filter(a, OneEuroFilter(a.one_euro), log);
   PostureCorrector corrector(read_gp_model_json(a.model), a.corrector);
   SkeletonCsvReader reader(a.kinect, /*allow_nan=*/true);
   long frames = 0;
@@ -48,6 +75,7 @@ int run(const Args& a) {
     Report r;
     r.set("tool", kTool);
     r.set("frames", frames);
+    r.set("options.method", a.method);
     r.set("mean_reliability", frames > 0 ? reliability / frames : 0.0);
     r.set("appended", corrector.appended());
     r.set("options.w_spatial", a.corrector.weights.spatial);

@@ -9,6 +9,8 @@
 
 #include "core/posture/kinect_simulator.h"
 #include "core/posture/procedural_motion.h"
+#include "core/posture/random_kinect_errors.h"
+#include "core/posture/scale_body.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
 #include "tools/common/verbosity_flag.h"
@@ -20,6 +22,8 @@ struct Args {
   KinectSimulatorOptions kinect;   ///< --jitter, --bone-drift, --surface-bias, --no-confusion,
                                    ///< --inferred-jitter, --confusion-tracked
   int seed = 1;                    ///< --seed, for the motion and the simulated noise
+  bool random_errors = false;      ///< --random-errors: draw the error model from --seed
+  BodyScale body;                  ///< --body-scale, --arm-scale, --leg-scale
   std::string kinect_out;          ///< -k: simulated Kinect CSV
   std::string mocap_out;           ///< -m: ground-truth mocap CSV
   std::string calibrate;           ///< --calibrate DIR: print noise figures of joints_*.txt
@@ -62,6 +66,18 @@ inline void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_flag("--confusion-tracked{false}", a.kinect.confusion_inferred,
                "Facing away, keep the swapped joints tracked (not inferred)");
+  app.add_flag("--random-errors", a.random_errors,
+               "Draw the Kinect error model from the documented ranges with --seed (replaces the "
+               "error options)");
+  app.add_option("--body-scale", a.body.overall, "Scale every bone of the mocap body")
+      ->check(CLI::Range(0.5, 2.0))
+      ->capture_default_str();
+  app.add_option("--arm-scale", a.body.arms, "Scale the arm bones further (limb ratios)")
+      ->check(CLI::Range(0.5, 2.0))
+      ->capture_default_str();
+  app.add_option("--leg-scale", a.body.legs, "Scale the leg bones further (limb ratios)")
+      ->check(CLI::Range(0.5, 2.0))
+      ->capture_default_str();
   app.add_option("-k,--kinect", a.kinect_out, "Simulated Kinect skeleton CSV to write")
       ->type_name("FILE")
       ->check(output_file());
@@ -93,8 +109,8 @@ inline void add_args(CLI::App& app, Args& a) {
       ->check([](const std::string& s) {
         int w = 0, h = 0;
         char x = 0, rest = 0;
-        return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && x == 'x' &&
-                       w >= 16 && h >= 16 && w <= 8192 && h <= 8192
+        return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && x == 'x' && w >= 16 &&
+                       h >= 16 && w <= 8192 && h <= 8192
                    ? std::string()
                    : std::string("expected WxH, 16..8192 each");
       })
@@ -111,6 +127,7 @@ inline void add_args(CLI::App& app, Args& a) {
     }
     a.motion.seed = a.kinect.seed = static_cast<std::uint64_t>(a.seed);
     a.kinect.seed += 1000003;  // independent of the motion's draws
+    if (a.random_errors) a.kinect = random_kinect_errors(a.kinect.seed);
   });
 }
 

@@ -16,8 +16,8 @@
 #include "formats/bvh.h"
 #include "formats/format_error.h"
 #include "formats/format_number.h"
-#include "formats/json_joint_map.h"
 #include "formats/json_calibration_skeleton.h"
+#include "formats/json_joint_map.h"
 #include "formats/output_file.h"
 #include "formats/png_image.h"
 #include "formats/skeleton_csv.h"
@@ -96,8 +96,18 @@ int run(const Args& a) {
   if (!a.joint_map.empty()) read_joint_map_json(a.joint_map, bvh);
   std::vector<Skeleton> mocap =
       a.bvh.empty() ? procedural_motion(a.motion) : read_bvh_skeletons(a.bvh, bvh).skeletons;
+  mocap = scale_body(mocap, a.body);
   KinectSimulatorOptions options = a.kinect;
   options.rate = a.motion.rate;
+  if (a.random_errors) {
+    log.info("error model: jitter " + format_number(options.jitter) + " m, bone drift " +
+             format_number(options.bone_drift) + ", surface bias " +
+             format_number(options.surface_bias) + " m, occlusion bias " +
+             format_number(options.occlusion_bias) + " m, inferred jitter " +
+             format_number(options.inferred_jitter) + " m, confusion " +
+             (options.left_right_confusion ? (options.confusion_inferred ? "inferred" : "tracked")
+                                           : "off"));
+  }
   const KinectSimulation sim = simulate_kinect(mocap, options);
   log.info(std::to_string(mocap.size()) + " frames of '" + (a.bvh.empty() ? a.motion.kind : a.bvh) +
            "'; " + std::to_string(sim.occluded) + " joint-frames inferred, " +

@@ -12,6 +12,8 @@
 #include "core/posture/kinect_simulator.h"
 #include "core/posture/posture_error.h"
 #include "core/posture/procedural_motion.h"
+#include "core/posture/random_kinect_errors.h"
+#include "core/posture/scale_body.h"
 #include "core/posture/train_posture_model.h"
 
 using namespace morphkit;
@@ -24,13 +26,15 @@ struct Pairs {
 };
 
 Pairs simulate(std::uint64_t seed, double seconds,
-               const std::vector<const char*>& kinds = {"walk", "wave"}) {
+               const std::vector<const char*>& kinds = {"walk", "wave"}, const BodyScale& body = {},
+               bool random_errors = false) {
   Pairs p;
   for (const char* kind : kinds) {
     ProceduralMotionOptions m;
     m.kind = kind, m.seed = seed, m.seconds = seconds;
-    const std::vector<Skeleton> truth = procedural_motion(m);
-    KinectSimulatorOptions k;
+    const std::vector<Skeleton> truth = scale_body(procedural_motion(m), body);
+    KinectSimulatorOptions k =
+        random_errors ? random_kinect_errors(seed + 100) : KinectSimulatorOptions{};
     k.seed = seed + 100;
     const KinectSimulation sim = simulate_kinect(truth, k);
     p.kinect.insert(p.kinect.end(), sim.skeletons.begin(), sim.skeletons.end());
@@ -198,5 +202,48 @@ TEST_CASE("posture corrector: the damped temporal target beats eq. 5.20's consta
     WARN(motion << ", S+T+R: constant velocity (eq. 5.20) " << undamped << " m, damped " << damped
                 << " m");
     CHECK(damped < undamped);
+  }
+}
+
+TEST_CASE("posture corrector: subjects of other sizes and proportions end below raw",
+          "[posture][generalisation]") {
+  // The model's reference body is the training subject's; these are not.
+  const BodyScale bodies[] = {{0.85, 1, 1}, {1.15, 1, 1}, {1, 1.2, 0.9}, {1, 0.85, 1.1}};
+  for (const BodyScale& body : bodies) {
+    const Pairs test = simulate(4, 10, {"walk", "wave"}, body);
+    const double raw = posture_error(test.kinect, test.mocap);
+    PostureCorrectorOptions o;
+    const double corrected = posture_error(correct_all(test, o), test.mocap);
+    o.subject_lengths = false;
+    const double reference = posture_error(correct_all(test, o), test.mocap);
+    INFO("body " << body.overall << " arms " << body.arms << " legs " << body.legs << ": raw "
+                 << raw << " m, corrected " << corrected << " m, reference output " << reference
+                 << " m");
+    CHECK(corrected < raw);
+    CHECK(corrected < reference);
+  }
+}
+
+TEST_CASE("posture corrector: the subject's own bone lengths change nothing for the training body",
+          "[posture][generalisation]") {
+  const Pairs test = simulate(2, 10);
+  PostureCorrectorOptions o;
+  const double corrected = posture_error(correct_all(test, o), test.mocap);
+  o.subject_lengths = false;
+  const double reference = posture_error(correct_all(test, o), test.mocap);
+  CHECK(corrected <= 1.02 * reference);
+}
+
+TEST_CASE(
+    "posture corrector: motions missing from training, under unseen error models, end "
+    "below raw",
+    "[posture][generalisation]") {
+  // small_model() knows walk and wave with the default error model only.
+  for (const char* kind : {"reach", "hide", "cross", "calibrate"}) {
+    const Pairs test = simulate(7, 8, {kind}, {}, /*random_errors=*/true);
+    const double raw = posture_error(test.kinect, test.mocap);
+    const double corrected = posture_error(correct_all(test, {}), test.mocap);
+    INFO(kind << ": raw " << raw << " m, corrected " << corrected << " m");
+    CHECK(corrected < raw);
   }
 }

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/posture/one_euro_filter.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace morphkit {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The smoothing factor of a first-order low-pass filter of cutoff `cutoff` Hz sampled at `rate`.
+double alpha(double cutoff, double rate) { return 1 / (1 + rate / (2 * kPi * cutoff)); }
+
+}  // namespace
+
+OneEuroFilter::OneEuroFilter(const OneEuroFilterOptions& o) : options_(o) {
+  const bool ok = o.rate > 0 && std::isfinite(o.rate) && o.min_cutoff > 0 &&
+                  std::isfinite(o.min_cutoff) && o.beta >= 0 && std::isfinite(o.beta) &&
+                  o.derivative_cutoff > 0 && std::isfinite(o.derivative_cutoff);
+  if (!ok) {
+    throw InvalidInput(
+        "one-euro filter: rate, minimum cutoff and derivative cutoff must be > 0, beta >= 0");
+  }
+}
+
+Skeleton OneEuroFilter::filter(const Skeleton& raw, const JointStates& states) {
+  Skeleton out;
+  const double a_d = alpha(options_.derivative_cutoff, options_.rate);
+  for (int j = 0; j < kJointCount; ++j) {
+    const Eigen::RowVector3d x = raw.row(j);
+    if (states[j] == 0 || !x.allFinite()) {
+      live_[j] = false;
+      out.row(j) = started_ ? Eigen::RowVector3d(output_.row(j)) : x;
+      continue;
+    }
+    if (!live_[j]) {
+      position_.row(j) = x;
+      velocity_.row(j).setZero();
+      live_[j] = true;
+    } else {
+      const Eigen::RowVector3d v = (x - position_.row(j)) * options_.rate;
+      velocity_.row(j) = a_d * v + (1 - a_d) * velocity_.row(j);
+      const double cutoff = options_.min_cutoff + options_.beta * velocity_.row(j).norm();
+      const double a = alpha(cutoff, options_.rate);
+      position_.row(j) = a * x + (1 - a) * position_.row(j);
+    }
+    out.row(j) = position_.row(j);
+  }
+  output_ = out;
+  started_ = true;
+  return out;
+}
+
+}  // namespace morphkit

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/posture/holt_filter.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/posture/random.h"
+
+using namespace morphkit;
+
+namespace {
+
+Skeleton at(double x) {
+  Skeleton s = Skeleton::Zero();
+  for (int j = 0; j < kJointCount; ++j) s.row(j) << x + j, 0.1 * j, 3.0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("holt filter: a still skeleton stays where it is", "[posture]") {
+  HoltFilter f;
+  const JointStates tracked = JointStates::Constant(2);
+  for (int i = 0; i < 10; ++i) CHECK((f.filter(at(0), tracked) - at(0)).norm() < 1e-12);
+}
+
+TEST_CASE("holt filter: never further than the max deviation from the raw joint", "[posture]") {
+  HoltFilterOptions o;
+  HoltFilter f(o);
+  Random r(3);
+  JointStates states = JointStates::Constant(2);
+  for (int i = 0; i < 200; ++i) {
+    Skeleton raw = at(0.02 * i);
+    for (int j = 0; j < kJointCount; ++j)
+      for (int c = 0; c < 3; ++c) raw(j, c) += 0.05 * r.normal();
+    states[3] = i % 7 == 0 ? 1 : 2;
+    const Skeleton out = f.filter(raw, states);
+    for (int j = 0; j < kJointCount; ++j) {
+      const double bound = (states[j] == 1 ? 2 : 1) * o.max_deviation;
+      CHECK((out.row(j) - raw.row(j)).norm() <= bound + 1e-12);
+    }
+  }
+}
+
+TEST_CASE("holt filter: reduces jitter around a constant-velocity motion", "[posture]") {
+  HoltFilter f;
+  Random r(5);
+  const JointStates tracked = JointStates::Constant(2);
+  double raw_error = 0, filtered_error = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Skeleton truth = at(0.005 * i);
+    Skeleton raw = truth;
+    for (int j = 0; j < kJointCount; ++j)
+      for (int c = 0; c < 3; ++c) raw(j, c) += 0.01 * r.normal();
+    const Skeleton out = f.filter(raw, tracked);
+    if (i < 30) continue;
+    raw_error += (raw - truth).rowwise().norm().mean();
+    filtered_error += (out - truth).rowwise().norm().mean();
+  }
+  CHECK(filtered_error < 0.8 * raw_error);
+}
+
+TEST_CASE("holt filter: a not-tracked joint keeps the last output and restarts", "[posture]") {
+  HoltFilter f;
+  JointStates states = JointStates::Constant(2);
+  const Skeleton first = f.filter(at(0), states);
+  Skeleton raw = at(1);
+  raw(4, 0) = std::nan("");
+  states[4] = 0;
+  const Skeleton second = f.filter(raw, states);
+  CHECK(second.row(4) == first.row(4));
+  states[4] = 2;
+  // Restarted: the first frame after a gap is taken as it is.
+  CHECK((f.filter(at(2), states).row(4) - at(2).row(4)).norm() < 1e-12);
+}
+
+TEST_CASE("holt filter: options out of range", "[posture]") {
+  HoltFilterOptions o;
+  o.smoothing = 1;
+  CHECK_THROWS_AS(HoltFilter(o), InvalidInput);
+  o = {};
+  o.jitter_radius = 0;
+  CHECK_THROWS_AS(HoltFilter(o), InvalidInput);
+  o = {};
+  o.prediction = -1;
+  CHECK_THROWS_AS(HoltFilter(o), InvalidInput);
+}
