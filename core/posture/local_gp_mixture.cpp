@@ -40,6 +40,32 @@ void LocalGpMixture::refresh(std::size_t q) {
   const auto L = gp.cholesky().triangularView<Eigen::Lower>();
   ones_[q] = L.solve(Eigen::VectorXd::Ones(gp.inputs().rows()));
   L.transpose().solveInPlace(ones_[q]);
+  spacing_.resize(regions_.size());
+  const Eigen::MatrixXd& X = gp.inputs();
+  std::vector<double>& spacing = spacing_[q];
+  spacing.assign(X.rows() > 1 ? X.rows() : 0, std::numeric_limits<double>::infinity());
+  for (Eigen::Index i = 0; i < X.rows() && X.rows() > 1; ++i) {
+    for (Eigen::Index k = i + 1; k < X.rows(); ++k) {
+      const double d = (X.row(i) - X.row(k)).squaredNorm();
+      spacing[i] = std::min(spacing[i], d);
+      spacing[k] = std::min(spacing[k], d);
+    }
+  }
+  std::vector<double> all;
+  for (const std::vector<double>& r : spacing_) all.insert(all.end(), r.begin(), r.end());
+  if (!all.empty()) {
+    std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+    typical_spacing_ = all[all.size() / 2];
+  }
+}
+
+double LocalGpMixture::novelty(const Eigen::RowVectorXd& x) const {
+  std::vector<double> d2;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int q : nearest_regions(x, &d2)) {
+    nearest = std::min(nearest, (regions_[q].gp.inputs().rowwise() - x).rowwise().squaredNorm().minCoeff());
+  }
+  return nearest / std::max(typical_spacing_, 1e-12);
 }
 
 // A GP with the constant prior mean m (the region's mean target): m + k^T K^-1 (Y - 1 m)

@@ -90,6 +90,12 @@ public:
   void predict(const Eigen::RowVectorXd& x, Eigen::RowVectorXd* mean, double* variance,
                double* noise = nullptr) const;
 
+  /// How far `x` lies from the training data: the squared distance to the nearest stored input
+  /// of the L nearest regions, over the typical squared distance between a stored input and its
+  /// nearest neighbour in its region (the median over all regions' samples). About 1 or below
+  /// inside the data; it grows with the square of the distance outside it.
+  double novelty(const Eigen::RowVectorXd& x) const;
+
   /// Eq. 5.10 for region q: exp(-1/2 (x - C_q)^T W_q (x - C_q)), W_q its GP's ARD weights.
   double similarity(int q, const Eigen::RowVectorXd& x) const;
   double log_similarity(int q, const Eigen::RowVectorXd& x) const;  ///< log of similarity()
@@ -124,6 +130,9 @@ private:
   std::vector<Region> regions_;
   std::vector<Eigen::RowVectorXd> mean_;  ///< per region: the mean of its targets, 1 by m
   std::vector<Eigen::VectorXd> ones_;     ///< per region: K^-1 1, n by 1
+  /// per region: each stored input's squared distance to its nearest neighbour in the region
+  std::vector<std::vector<double>> spacing_;
+  double typical_spacing_ = 0;  ///< the median of all spacing_ entries (novelty()'s unit)
   bool region_mean_ = true;
   int nearest_ = 3;
   MixtureWeights weights_ = MixtureWeights::kRelativeDistance;

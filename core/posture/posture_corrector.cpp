@@ -35,6 +35,9 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
     throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
   }
+  if (!(options_.novelty_scale >= 0) || !std::isfinite(options_.novelty_scale)) {
+    throw InvalidInput("posture corrector: novelty scale must be >= 0");
+  }
   if (!(options_.temporal_damping >= 0 && options_.temporal_damping <= 1)) {
     throw InvalidInput("posture corrector: temporal damping must be in [0, 1]");
   }
@@ -176,6 +179,10 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     e.reliability = out.reliability[j];
     if (gp && options_.precision_weights) {
       e.spatial_variance = std::max(variance + noise, 1e-10);
+      if (options_.novelty_scale > 0) {
+        e.spatial_variance *=
+            std::max(1.0, model_.joints[j].novelty(x) / options_.novelty_scale);
+      }
       e.temporal_variance = std::max(temporal_variance_[j], 1e-10);
       e.observation_variance = observation_variance_[st[j] == 1][j];
       if (temporal) {

@@ -57,6 +57,13 @@ struct PostureCorrectorOptions {
   /// (the GP inputs are retargeted to it); only the output is retargeted to the subject. false:
   /// the output keeps the reference lengths (the thesis' model space).
   bool subject_lengths = true;
+  /// Know when the model does not know: with precision weights, the spatial variance is
+  /// multiplied by max(1, novelty / novelty_scale), novelty the squared distance of the joint's
+  /// features to the nearest training sample in units of the typical spacing of the training
+  /// samples (LocalGpMixture::novelty()). Far from the training data the spatial term fades and
+  /// the correction falls back smoothly to the temporal and reliability terms, that is toward
+  /// the observation. 0: off (the GP's own variance alone).
+  double novelty_scale = 4;
 };
 
 /// One corrected frame.

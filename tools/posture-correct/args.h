@@ -114,6 +114,11 @@ inline void add_args(CLI::App& app, Args& a) {
                  "Frames whose tracked bone lengths calibrate the kinematic reliability")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  app.add_option("--novelty-scale", c.novelty_scale,
+                 "Spatial variance times max(1, novelty / this): far from the training data the "
+                 "correction falls back to the observation (0: off)")
+      ->check(CLI::Range(0.0, 1e12))
+      ->capture_default_str();
   app.add_flag("--reference-output{false}", c.subject_lengths,
                "Keep the model's reference bone lengths in the output, not the subject's");
   app.add_flag("--reference-lengths", c.reference_lengths,
