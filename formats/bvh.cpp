@@ -12,6 +12,7 @@
 
 #include "formats/format_error.h"
 #include "formats/output_file.h"
+#include "formats/place_mocap_clip.h"
 
 namespace morphkit {
 namespace {
@@ -230,27 +231,8 @@ SkeletonSequence read_bvh_skeletons(const std::string& path, const BvhOptions& o
     }
     raw.push_back(s);
   }
-  // Face the camera: BVH +z forward becomes camera -z; then place the subject.
-  double lowest = 0;
-  for (int k = 0; k < kJointCount; ++k) lowest = std::min(lowest, raw[0](k, 1));
-  SkeletonSequence seq;
-  const double duration = (frames - 1) * dt;
-  for (int i = 0; i * (1 / o.rate) <= duration + 1e-9; ++i) {
-    const double t = i / o.rate, u = std::min(t / dt, frames - 1);
-    const int a = std::min(static_cast<int>(std::floor(u)), static_cast<int>(frames) - 1);
-    const int b = std::min(a + 1, static_cast<int>(frames) - 1);
-    const double w = u - a;
-    Skeleton s = (1 - w) * raw[a] + w * raw[b];
-    for (int k = 0; k < kJointCount; ++k) {
-      const Eigen::RowVector3d q = s.row(k);
-      s.row(k) << -(q.x() - raw[0](0, 0)), q.y() - lowest + o.floor_y,
-          o.distance - (q.z() - raw[0](0, 2));
-    }
-    seq.frames.push_back(i);
-    seq.times.push_back(t);
-    seq.skeletons.push_back(s);
-  }
-  return seq;
+  // BVH +z forward faces the camera.
+  return place_mocap_clip(raw, dt, Eigen::Vector3d::UnitZ(), o);
 }
 
 }  // namespace morphkit

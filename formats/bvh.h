@@ -5,19 +5,18 @@
 #include <string>
 #include <vector>
 
+#include "formats/place_mocap_clip.h"
 #include "formats/skeleton_csv.h"
 
 namespace morphkit {
 
-struct BvhOptions {
+/// Placement (rate, distance, floor_y) as for every mocap clip: the subject's BVH forward (+z)
+/// turned to face the camera (-z), its root's first-frame floor position moved to
+/// (0, floor_y, distance).
+struct BvhOptions : MocapPlacement {
   /// File units to metres; 0 picks the skeleton's own: 0.01 for Bandai-Namco (centimetres) and
   /// for a custom joint_map, 0.056444 for CMU (its ASF length unit, 1/0.45 inch).
   double scale = 0;
-  double rate = 30;  ///< output frames per second (Kinect v1); positions linearly resampled
-  /// Placement in Kinect camera space: the subject's BVH forward (+z) turned to face the camera
-  /// (-z), its root's first-frame floor position moved to (0, floor_y, distance).
-  double distance = 3.0;  ///< metres from the camera
-  double floor_y = -1.0;  ///< floor height in camera space, metres
   /// BVH joint name per Kinect joint (SDK order; "<name>/End" is that joint's end site); empty
   /// uses the built-in map of the recognised skeleton (formats/json_joint_map.h reads one).
   std::vector<std::string> joint_map;
