@@ -8,7 +8,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 bin="${MORPHKIT_BUILD_DIR:-build}/bin"
 f=testdata/fuzz
 for t in fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json fuzz_skeleton_csv \
-  fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json; do
+  fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json \
+  fuzz_asf_amc fuzz_v3d; do
   mkdir -p "$f/$t"
   rm -f "$f/$t"/seed_*
 done
@@ -65,6 +66,13 @@ for b in ../shared/data/mocap/*/*.bvh; do  # the hierarchy of one real file per 
   awk '/^Frames:/ {print "Frames: 2"; next} /^Frame Time:/ {print; n = 0; motion = 1; next}
        motion {if (n++ < 2) print; next} {print}' "$b" >"$out"
 done
+
+# ASF/AMC: the skeleton, a NUL byte, the motion (tests/fuzz/fuzz_asf_amc.cpp); V3D: the tiny clip.
+c=testdata/posture/clips
+{ cat "$c/tiny.asf"; printf '\000'; cat "$c/tiny.amc"; } >"$f/fuzz_asf_amc/seed_tiny"
+{ cat "$c/tiny.asf"; printf '\000'; cat "$c/bad_count.amc"; } >"$f/fuzz_asf_amc/seed_bad_count"
+cp "$c/tiny.v3d" "$f/fuzz_v3d/seed_tiny.v3d"
+cp "$c/bad_number.v3d" "$f/fuzz_v3d/seed_bad_number.v3d"
 
 # Posture model: a small model trained on the simulated walk.
 "$bin/posture-sim" --motion walk --seconds 2 -k "$tmp/k2.csv" -m "$tmp/m2.csv"
