@@ -176,6 +176,12 @@ run posture-sim "BVH: not a BVH" --bvh "$D/polygons/square.json" -k out/k.csv -m
 run posture-sim "BVH: unknown channel" --bvh unknown_channel.bvh -k out/k.csv -m out/m.csv
 run posture-sim "BVH: 10^9 frames" --bvh billion_frames.bvh -k out/k.csv -m out/m.csv
 run posture-sim "BVH: joints nested 100000 deep" --bvh deep_joints.bvh -k out/k.csv -m out/m.csv
+printf '1\nroot 0 0 0 0 0 0\n' >"$work/lonely.amc"
+run posture-sim "AMC without an .asf beside it" --clip lonely.amc -k out/k.csv -m out/m.csv
+run posture-sim "AMC: a value missing" --clip "$P/clips/bad_count.amc" -k out/k.csv -m out/m.csv
+run posture-sim "AMC: 10^8 frames after resampling" --clip "$P/clips/tiny.amc" --clip-rate 0.000001 -k out/k.csv -m out/m.csv
+run posture-sim "V3D: not a number" --clip "$P/clips/bad_number.v3d" -k out/k.csv -m out/m.csv
+run posture-sim "clip: unknown extension" --clip "$D/polygons/square.json" -k out/k.csv -m out/m.csv
 run posture-sim "output into a missing folder" --seconds 1 -k missing/k.csv -m out/m.csv
 run posture-sim "--seconds -1" --seconds -1 -k out/k.csv -m out/m.csv
 if [[ -f "$P/walk_model.json" ]]; then
@@ -219,6 +225,7 @@ run pose-deform "skeleton: a mesh file" "$Q/mesh.json" --skeleton "$Q/mesh.json"
   echo "| morph-frames JSON | 256 MiB file | \`formats/json_morph_frames.h\` |"
   echo "| silhouette image | 256 MiB file; 32768 pixels a side, 2^26 (8192 x 8192) in all, checked from the PNG/GIF/BMP/PNM/JPEG header before decoding, after decoding for others | \`formats/silhouette.h\`, \`formats/read_polygon.h\` |"
   echo "| BVH | 500,000 frames in the file and after resampling; joints 256 deep; channels Xposition..Zrotation only | \`formats/bvh.cpp\` |"
+  echo "| ASF/AMC, V3D | 500,000 frames in the file and after resampling; ASF: 1,000 bones | \`formats/asf_amc.cpp\`, \`formats/v3d.cpp\` |"
   echo "| skeleton CSV | 64 KiB a line (so millions of columns are refused before they are held); 1,000,000 rows where the whole file is held (posture-correct streams: no row limit) | \`formats/skeleton_csv_stream.h\`, \`formats/skeleton_csv.h\` |"
   echo "| posture model JSON | 512 MiB file | \`formats/json_gp_model.h\` |"
   echo "| calibration-skeleton JSON | 1 MiB file | \`formats/json_calibration_skeleton.h\` |"

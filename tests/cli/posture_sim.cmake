@@ -27,3 +27,26 @@ cli_test(${ps} "the old Kinect model: --inferred-jitter 0 --confusion-tracked"
   FILES @OUT@/k.csv @OUT@/m.csv)
 cli_test(${ps} "usage: negative --inferred-jitter" RC 2
   ARGS --motion walk --inferred-jitter -1 -k @OUT@/k.csv -m @OUT@/m.csv)
+set(clips @DATA@/posture/clips)
+cli_test(${ps} "clip: ASF/AMC with the .asf beside it"
+  ARGS --clip ${clips}/tiny.amc --clip-rate 30 -k @OUT@/k.csv -m @OUT@/m.csv
+  FILES @OUT@/k.csv @OUT@/m.csv REPEAT @OUT@/k.csv @OUT@/m.csv)
+cli_test(${ps} "clip: ASF/AMC with --asf"
+  ARGS --clip ${clips}/tiny.amc --asf ${clips}/tiny.asf -k @OUT@/k.csv -m @OUT@/m.csv
+  FILES @OUT@/k.csv @OUT@/m.csv)
+cli_test(${ps} "clip: V3D"
+  ARGS --clip ${clips}/tiny.v3d --clip-rate 30 -k @OUT@/k.csv -m @OUT@/m.csv
+  FILES @OUT@/k.csv @OUT@/m.csv REPEAT @OUT@/k.csv @OUT@/m.csv)
+cli_test(${ps} "clip: a wrong value count in the AMC" RC 3 OUT_EMPTY
+  ARGS --clip ${clips}/bad_count.amc -k @OUT@/k.csv -m @OUT@/m.csv
+  STDERR_REGEX "bad_count.amc: line 18: bone 'lfemur' needs 3 values, got 2")
+cli_test(${ps} "clip: a non-number in the V3D" RC 3 OUT_EMPTY
+  ARGS --clip ${clips}/bad_number.v3d -k @OUT@/k.csv -m @OUT@/m.csv
+  STDERR_REGEX "bad_number.v3d: line 7: column 64 \\(LHand Z\\): not a finite number: 'high'")
+cli_test(${ps} "clip: unknown extension" RC 3 OUT_EMPTY
+  ARGS --clip @DATA@/posture/README.md -k @OUT@/k.csv -m @OUT@/m.csv
+  STDERR_REGEX "unknown mocap clip extension '.md'")
+cli_test(${ps} "usage: --clip with --bvh" RC 2
+  ARGS --clip ${clips}/tiny.v3d --bvh ${clips}/tiny.v3d -k @OUT@/k.csv -m @OUT@/m.csv)
+cli_test(${ps} "usage: --asf without --clip" RC 2
+  ARGS --asf ${clips}/tiny.asf -k @OUT@/k.csv -m @OUT@/m.csv)

@@ -25,6 +25,9 @@ struct Args {
   std::string calibrate;           ///< --calibrate DIR: print noise figures of joints_*.txt
   std::string bvh;                 ///< --bvh FILE: mocap from BVH instead of --motion
   std::string joint_map;           ///< --joint-map FILE: BVH joint map JSON; "" uses the built-in
+  std::string clip;                ///< --clip FILE: .bvh, .amc or .v3d mocap instead of --motion
+  std::string asf;                 ///< --asf FILE: the ASF skeleton of an .amc --clip
+  double clip_rate = 0;            ///< --clip-rate HZ: .amc/.v3d frames per second (0: default)
   std::string silhouette;          ///< --silhouette FILE.png: capsule figure of mocap frame --frame
   std::string skeleton_out;        ///< --calibration-skeleton FILE.json: its joints and posture
   int frame = 0;                   ///< --frame: the mocap row (0-based) drawn by --silhouette
@@ -75,6 +78,20 @@ inline void add_args(CLI::App& app, Args& a) {
   app.add_option("--joint-map", a.joint_map, "BVH joint map JSON for other skeletons")
       ->type_name("FILE")
       ->check(input_file());
+  auto* clip = app.add_option("--clip", a.clip,
+                              "Mocap from a clip instead of --motion: .bvh, .amc (ASF/AMC) or .v3d")
+                   ->type_name("FILE")
+                   ->check(input_file())
+                   ->excludes("--bvh");
+  app.add_option("--asf", a.asf, "The ASF skeleton of an .amc --clip (default: the .asf beside it)")
+      ->type_name("FILE")
+      ->check(input_file())
+      ->needs(clip);
+  app.add_option("--clip-rate", a.clip_rate,
+                 "Frames per second of an .amc or .v3d --clip (0: 120 for AMC, 179 for V3D)")
+      ->check(CLI::Range(0.0, 100000.0))
+      ->needs(clip)
+      ->capture_default_str();
   app.add_option("--calibrate", a.calibrate,
                  "Print jitter and bone-length variation of the UTKinect files joints_*.txt in DIR")
       ->type_name("DIR");

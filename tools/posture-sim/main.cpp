@@ -18,6 +18,7 @@
 #include "formats/format_number.h"
 #include "formats/json_joint_map.h"
 #include "formats/json_calibration_skeleton.h"
+#include "formats/mocap_clip.h"
 #include "formats/output_file.h"
 #include "formats/png_image.h"
 #include "formats/skeleton_csv.h"
@@ -92,15 +93,19 @@ SkeletonSequence sequence(std::vector<Skeleton> skeletons, double rate) {
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   if (!a.calibrate.empty()) return calibrate(a, log);
-  BvhOptions bvh;
+  MocapClipOptions bvh;
   if (!a.joint_map.empty()) read_joint_map_json(a.joint_map, bvh);
-  std::vector<Skeleton> mocap =
-      a.bvh.empty() ? procedural_motion(a.motion) : read_bvh_skeletons(a.bvh, bvh).skeletons;
+  bvh.asf = a.asf;
+  bvh.source_rate = a.clip_rate;
+  std::vector<Skeleton> mocap = !a.bvh.empty()    ? read_bvh_skeletons(a.bvh, bvh).skeletons
+                                : !a.clip.empty() ? read_mocap_clip(a.clip, bvh).skeletons
+                                                  : procedural_motion(a.motion);
   KinectSimulatorOptions options = a.kinect;
   options.rate = a.motion.rate;
   const KinectSimulation sim = simulate_kinect(mocap, options);
-  log.info(std::to_string(mocap.size()) + " frames of '" + (a.bvh.empty() ? a.motion.kind : a.bvh) +
-           "'; " + std::to_string(sim.occluded) + " joint-frames inferred, " +
+  log.info(std::to_string(mocap.size()) + " frames of '" +
+           (a.bvh.empty() ? (a.clip.empty() ? a.motion.kind : a.clip) : a.bvh) + "'; " +
+           std::to_string(sim.occluded) + " joint-frames inferred, " +
            std::to_string(sim.confused) + " frames with left and right swapped");
   if (!a.silhouette.empty()) silhouette(a, mocap, log);
   if (a.kinect_out.empty() && a.mocap_out.empty()) return 0;
