@@ -4,8 +4,8 @@
 #include <LBFGSB.h>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -63,7 +63,8 @@ double LocalGpMixture::novelty(const Eigen::RowVectorXd& x) const {
   std::vector<double> d2;
   double nearest = std::numeric_limits<double>::infinity();
   for (int q : nearest_regions(x, &d2)) {
-    nearest = std::min(nearest, (regions_[q].gp.inputs().rowwise() - x).rowwise().squaredNorm().minCoeff());
+    nearest = std::min(nearest,
+                       (regions_[q].gp.inputs().rowwise() - x).rowwise().squaredNorm().minCoeff());
   }
   return nearest / std::max(typical_spacing_, 1e-12);
 }
@@ -80,8 +81,7 @@ void LocalGpMixture::predict_region(std::size_t q, const Eigen::RowVectorXd& x,
   const Eigen::RowVectorXd k = gp_kernel(x, gp.inputs(), gp.hyperparameters());
   *mean = k * gp.alpha() + (1.0 - k.dot(ones_[q].transpose())) * mean_[q];
   if (variance) {
-    const Eigen::VectorXd v =
-        gp.cholesky().triangularView<Eigen::Lower>().solve(k.transpose());
+    const Eigen::VectorXd v = gp.cholesky().triangularView<Eigen::Lower>().solve(k.transpose());
     const GpHyperparameters& h = gp.hyperparameters();
     *variance = std::max(h.theta0 + h.theta1 - v.squaredNorm(), 0.0);
   }
@@ -131,12 +131,10 @@ std::vector<int> loo_inliers(const GaussianProcess& gp, double z) {
 GaussianProcess fit_isotropic(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& Yq,
                               const LocalGpMixtureOptions& options, GpFitStats* stats) {
   const Eigen::Index d = Xq.cols();
-  const Eigen::MatrixXd Yc = options.centre_targets
-                                 ? Eigen::MatrixXd(Yq.rowwise() - Yq.colwise().mean())
-                                 : Yq;
+  const Eigen::MatrixXd Yc =
+      options.centre_targets ? Eigen::MatrixXd(Yq.rowwise() - Yq.colwise().mean()) : Yq;
   const double y_var = std::max(Yc.array().square().mean(), 1e-8);
-  const double x_var =
-      std::max((Xq.rowwise() - Xq.colwise().mean()).array().square().mean(), 1e-8);
+  const double x_var = std::max((Xq.rowwise() - Xq.colwise().mean()).array().square().mean(), 1e-8);
   Eigen::VectorXd p(4), lb(4), ub(4);
   p << std::log(y_var), std::log(1e-6), std::log(10.0 / y_var), std::log(1.0 / (d * x_var));
   lb << std::log(1e-10), std::log(1e-10), std::log(1.0), std::log(1e-4);
@@ -196,8 +194,7 @@ double loo_error(const GaussianProcess& gp) {
 
 // The kernel of options.kernel; counts isotropic regions in *isotropic.
 GaussianProcess fit_region(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& Yq,
-                           const LocalGpMixtureOptions& options, GpFitStats* fit,
-                           int* isotropic) {
+                           const LocalGpMixtureOptions& options, GpFitStats* fit, int* isotropic) {
   if (options.kernel == KernelWeights::kArd) return fit_ard(Xq, Yq, options, fit);
   GaussianProcess g = fit_isotropic(Xq, Yq, options, fit);
   if (options.kernel == KernelWeights::kLooChoice) {

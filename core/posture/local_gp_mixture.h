@@ -51,10 +51,10 @@ enum class MixtureWeights {
 };
 
 struct LocalGpMixtureStats {
-  int samples = 0;  ///< training samples given
-  int used = 0;     ///< samples held by the local models after the S cap and budgeting
-  int pruned = 0;   ///< samples removed by budgeting
-  int outliers = 0;  ///< samples removed by the robust fit (outlier_z)
+  int samples = 0;    ///< training samples given
+  int used = 0;       ///< samples held by the local models after the S cap and budgeting
+  int pruned = 0;     ///< samples removed by budgeting
+  int outliers = 0;   ///< samples removed by the robust fit (outlier_z)
   int isotropic = 0;  ///< regions with the isotropic kernel
   double mean_log_likelihood = 0;  ///< eq. 5.6 per local model, averaged
   int iterations = 0;              ///< L-BFGS-B iterations, summed

@@ -180,8 +180,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     if (gp && options_.precision_weights) {
       e.spatial_variance = std::max(variance + noise, 1e-10);
       if (options_.novelty_scale > 0) {
-        e.spatial_variance *=
-            std::max(1.0, model_.joints[j].novelty(x) / options_.novelty_scale);
+        e.spatial_variance *= std::max(1.0, model_.joints[j].novelty(x) / options_.novelty_scale);
       }
       e.temporal_variance = std::max(temporal_variance_[j], 1e-10);
       e.observation_variance = observation_variance_[st[j] == 1][j];

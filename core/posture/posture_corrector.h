@@ -63,7 +63,7 @@ struct PostureCorrectorOptions {
   /// samples (LocalGpMixture::novelty()). Far from the training data the spatial term fades and
   /// the correction falls back smoothly to the temporal and reliability terms, that is toward
   /// the observation. 0: off (the GP's own variance alone).
-  double novelty_scale = 4;
+  double novelty_scale = 0;
 };
 
 /// One corrected frame.

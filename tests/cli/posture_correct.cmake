@@ -26,6 +26,22 @@ foreach(method mean-offset knn)
     ARGS ${M} ${D}/walk_kinect.csv --method ${method} --w-temporal 0 --w-reliability 0
          -o @OUT@/c.csv FILES @OUT@/c.csv)
 endforeach()
+foreach(filter holt one-euro)
+  cli_test(${pc} "--method ${filter} filters without a model"
+    ARGS ${D}/walk_kinect.csv --method ${filter} -o @OUT@/c.csv --report @OUT@/r.json
+    FILES @OUT@/c.csv CHECK1 report @OUT@/r.json frames=60 "options.method=\"${filter}\"")
+  cli_test(${pc} "--method ${filter} reads stdin" STDIN ${D}/walk_kinect.csv
+    ARGS --method ${filter} STDOUT_REGEX "^frame,time,HipCenter_x,[^\n]*FootRight_z\n0,0,")
+  cli_test(${pc} "usage: --method ${filter} with a model" RC 2
+    ARGS ${M} ${D}/walk_kinect.csv --method ${filter} STDERR_REGEX "takes no model")
+  cli_test(${pc} "usage: --method ${filter} --incremental" RC 2
+    ARGS ${D}/walk_kinect.csv --method ${filter} --incremental STDERR_REGEX "--incremental")
+endforeach()
+cli_test(${pc} "usage: Holt smoothing out of range" RC 2
+  ARGS ${D}/walk_kinect.csv --method holt --holt-smoothing 1)
+cli_test(${pc} "--reference-output and --novelty-scale"
+  ARGS ${M} ${D}/walk_kinect.csv --reference-output --novelty-scale 4 -o @OUT@/c.csv
+  FILES @OUT@/c.csv)
 cli_test(${pc} "--thesis-weights and --nearest"
   ARGS ${M} ${D}/walk_kinect.csv --thesis-weights --nearest 2 -o @OUT@/c.csv FILES @OUT@/c.csv)
 cli_test(${pc} "--incremental learns and saves a model that reads back"
@@ -50,7 +66,7 @@ cli_test(${pc} "bad input: missing file" RC 3 OUT_EMPTY
   ARGS ${M} ${D}/no_such.csv -o @OUT@/c.csv STDERR_REGEX "no_such\\.csv")
 
 # --- usage errors: exit 2; unwritable output: exit 4
-cli_test(${pc} "usage: no model" RC 2 ARGS)
+cli_test(${pc} "usage: no model" RC 2 ARGS STDERR_REGEX "MODEL")
 cli_test(${pc} "usage: unknown method" RC 2 ARGS ${M} ${D}/walk_kinect.csv --method forest)
 cli_test(${pc} "usage: two inputs from stdin" RC 2 ARGS - - STDERR_REGEX "stdin")
 cli_test(${pc} "usage: negative weight" RC 2 ARGS ${M} ${D}/walk_kinect.csv --w-temporal -1)

@@ -40,3 +40,12 @@ cli_test(${pe} "usage: unknown trajectory joint" RC 2
 cli_test(${pe} "unwritable --plot" RC 4
   ARGS ${D}/walk_kinect.csv ${D}/walk_mocap.csv --plot /nonexistent-dir/e.png
   STDERR_REGEX "/nonexistent-dir/e\\.png")
+cli_test(posture-eval "--no-truth: plausibility of the raw file and a correction, JSON report"
+  ARGS --no-truth @DATA@/posture/walk_kinect.csv @DATA@/posture/walk_mocap.csv
+       --report @OUT@/p.json
+  STDOUT_REGEX "bone var \\(%\\)  asymmetry \\(%\\)  jitter \\(mm\\)  displacement \\(cm\\)  file\n[^\n]* 0\\.000  [^\n]*walk_kinect\\.csv\n"
+  FILES @OUT@/p.json CHECK1 report @OUT@/p.json version=1)
+cli_test(posture-eval "usage: one file without --no-truth" RC 2
+  ARGS @DATA@/posture/walk_kinect.csv STDERR_REGEX "--no-truth")
+cli_test(posture-eval "usage: --no-truth with --plot" RC 2
+  ARGS --no-truth @DATA@/posture/walk_kinect.csv --plot @OUT@/p.png)

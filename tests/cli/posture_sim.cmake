@@ -50,3 +50,14 @@ cli_test(${ps} "usage: --clip with --bvh" RC 2
   ARGS --clip ${clips}/tiny.v3d --bvh ${clips}/tiny.v3d -k @OUT@/k.csv -m @OUT@/m.csv)
 cli_test(${ps} "usage: --asf without --clip" RC 2
   ARGS --asf ${clips}/tiny.asf -k @OUT@/k.csv -m @OUT@/m.csv)
+cli_test(${ps} "--random-errors: -v prints the drawn model"
+  ARGS --motion walk --seconds 1 --seed 9 --random-errors -k @OUT@/k.csv -m @OUT@/m.csv -v
+  STDERR any STDERR_REGEX "error model: jitter [0-9.e-]+ m, bone drift")
+cli_test(${ps} "--random-errors: deterministic for a seed"
+  ARGS --motion walk --seconds 1 --seed 9 --random-errors -k @OUT@/k.csv -m @OUT@/m.csv
+  REPEAT @OUT@/k.csv @OUT@/m.csv)
+cli_test(${ps} "another body: --body-scale, --arm-scale, --leg-scale"
+  ARGS --motion wave --seconds 1 --body-scale 0.85 --arm-scale 1.1 --leg-scale 0.9
+       -k @OUT@/k.csv -m @OUT@/m.csv FILES @OUT@/k.csv @OUT@/m.csv)
+cli_test(${ps} "usage: --body-scale out of range" RC 2
+  ARGS --motion walk --body-scale 3 -k @OUT@/k.csv -m @OUT@/m.csv)

@@ -19,6 +19,7 @@ struct Args {
   std::string report;                   ///< --report: JSON; "" writes none
   std::string plot;                     ///< --plot: per-frame error PNG; "" draws none
   std::vector<std::string> trajectory;  ///< --trajectory JOINT FILE.png
+  bool no_truth = false;                ///< --no-truth: FILES are RAW [OTHER...], no truth
   int verbosity = 0;
 };
 
@@ -26,7 +27,7 @@ inline void add_args(CLI::App& app, Args& a) {
   app.add_option("FILES", a.files,
                  "Skeleton CSVs to evaluate (corrected or raw Kinect), then the truth CSV")
       ->required()
-      ->expected(2, 1000000)
+      ->expected(1, 1000000)
       ->check(input_file());
   app.add_option("--report", a.report, "Write the errors (cm) overall, per joint and per frame")
       ->type_name("FILE")
@@ -38,8 +39,17 @@ inline void add_args(CLI::App& app, Args& a) {
       ->type_name("JOINT FILE.png")
       ->type_size(2)
       ->expected(0, 1);
+  app.add_flag("--no-truth", a.no_truth,
+               "No ground truth: FILES are the raw Kinect CSV then its corrections; print bone "
+               "variation, left/right asymmetry, jitter and displacement from the first");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
+    if (a.no_truth && (!a.plot.empty() || !a.trajectory.empty())) {
+      throw CLI::ValidationError("--no-truth", "no --plot or --trajectory (they need a truth)");
+    }
+    if (!a.no_truth && a.files.size() < 2) {
+      throw CLI::ValidationError("FILES", "needs an input and the truth (or --no-truth)");
+    }
     if (!a.trajectory.empty() && joint_index(a.trajectory[0]) < 0) {
       throw CLI::ValidationError(
           "--trajectory",

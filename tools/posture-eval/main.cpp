@@ -10,6 +10,7 @@
 #include "formats/json_posture_evaluation.h"
 #include "formats/line_chart_picture.h"
 #include "formats/output_file.h"
+#include "formats/plausibility_report.h"
 #include "formats/skeleton_csv.h"
 #include "tools/common/input_context.h"
 #include "tools/common/run_tool.h"
@@ -33,7 +34,26 @@ std::string cell(double metres) {
   return text;
 }
 
+// --no-truth: plausibility figures of every file, displacements from the first.
+int run_no_truth(const Args& a) {
+  std::vector<PlausibilityOfFile> results;
+  std::vector<Skeleton> raw;
+  for (const std::string& file : a.files) {
+    const std::vector<Skeleton> s = read_skeleton_csv(file).skeletons;
+    if (raw.empty()) raw = s;
+    results.push_back(
+        {file, with_input_context(file, [&] { return skeleton_plausibility(s, &raw); })});
+  }
+  if (!a.report.empty()) {
+    write_file_atomically(
+        a.report, [&](std::ostream& o) { write_plausibility_json(o, a.files[0], results); });
+  }
+  std::cout << plausibility_table(results) << std::flush;
+  return 0;
+}
+
 int run(const Args& a) {
+  if (a.no_truth) return run_no_truth(a);
   const std::string& truth_file = a.files.back();
   const std::vector<Skeleton> truth = read_skeleton_csv(truth_file).skeletons;
   std::vector<EvaluatedPostures> inputs;
