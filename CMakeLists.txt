@@ -21,6 +21,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)
+
 add_compile_options(-Wall -Wextra)
 if(MORPHKIT_WERROR)
   add_compile_options(-Werror)
@@ -40,6 +42,8 @@ include(lbfgspp)
 add_subdirectory(core)
 add_subdirectory(formats)
 add_subdirectory(tools)
+include(cmake/install.cmake)
+include(cmake/packaging.cmake)
 
 if(MORPHKIT_BUILD_TESTS)
   enable_testing()

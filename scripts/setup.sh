@@ -10,6 +10,9 @@ build="${MORPHKIT_BUILD_DIR:-build}"
 packages=(cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev
   libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev
   libopencv-imgcodecs-dev libbenchmark-dev liblbfgspp-dev python3)
+# The manual pages (pandoc turns docs/man/*.md into roff; man-db and groff-base render them in
+# the install test) and the Debian package (dpkg-dev: dpkg-shlibdeps, dpkg-deb).
+packages+=(pandoc man-db groff-base dpkg-dev)
 
 source scripts/apt-packages.sh
 install_missing "build and test dependencies" "${packages[@]}"

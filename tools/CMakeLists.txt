@@ -1,12 +1,14 @@
 # tools_common and one executable per tools/<tool>/main.cpp (kebab-case names), all in <build>/bin.
 add_subdirectory(common)
 
-# morphkit_add_tool(<name>): tools/<name>/main.cpp linked with morphkit_tools_common.
+# morphkit_add_tool(<name>): tools/<name>/main.cpp linked with morphkit_tools_common, installed
+# into <prefix>/bin and listed in the global property MORPHKIT_TOOLS (for the install tests).
 function(morphkit_add_tool name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/main.cpp)
   target_link_libraries(${name} PRIVATE morphkit_tools_common)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  install(TARGETS ${name} RUNTIME DESTINATION bin)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set_property(GLOBAL APPEND PROPERTY MORPHKIT_TOOLS ${name})
 endfunction()
 
 file(GLOB tool_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
