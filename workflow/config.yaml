@@ -9,8 +9,10 @@ silhouettes: ""
 # Where everything is written: pairs/<SOURCE>__<TARGET>/ per pair, summary.csv, summary.md,
 # quality.png.
 out: out/batch
-# The built tools.
-bin: build/bin
+# The folder of the tools; "" finds them: $MORPHKIT_BIN, else build/bin of the source checkout
+# holding the Snakefile ($MORPHKIT_BUILD_DIR/bin), else P/bin of the prefix the workflow is
+# installed in (P/share/morphkit/workflow), else the folder of ct-triangulate on PATH.
+bin: ""
 
 # Which pairs: "within" (every ordered pair of two different shapes of one class), "across" (every
 # shape of classes[0] to every shape of classes[1]) or "list" (the pairs below, stems).
