@@ -29,6 +29,18 @@ morphkit_test_executable(core_tests DIRS core LIBS morphkit::core)
 morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core)
 morphkit_test_executable(tools_tests DIRS tools LIBS morphkit_tools_common morphkit::formats morphkit::core)
 
+# The tools the CLI and workflow tests run (as ${cli_bin}/<tool>): the built ones in <build>/bin,
+# or with -DMORPHKIT_CLI_BIN_DIR=P/bin those of an installed prefix (docs/install.md), so that the
+# same cases show that an installed copy behaves exactly like the build.
+set(MORPHKIT_CLI_BIN_DIR "" CACHE PATH
+    "Run the CLI and workflow tests on the tools in this folder (an installed prefix's bin)")
+if(MORPHKIT_CLI_BIN_DIR)
+  get_filename_component(cli_bin "${MORPHKIT_CLI_BIN_DIR}" ABSOLUTE)
+  message(STATUS "CLI and workflow tests run the tools in ${cli_bin}")
+else()
+  set(cli_bin ${PROJECT_BINARY_DIR}/bin)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -1,4 +1,5 @@
-# CLI tests: CTest runs the real executables through run_tool.cmake and checks the exit code,
+# CLI tests: CTest runs the real executables (${cli_bin}/<tool>: the built ones, or those of
+# MORPHKIT_CLI_BIN_DIR, tests/CMakeLists.txt) through run_tool.cmake and checks the exit code,
 # stderr (empty on success, one "<tool>: error: ..." line on failure), and the outputs with
 # cli-check (a reader built on formats/ and check_compatible_mesh()).
 if(NOT TARGET ct-triangulate)
@@ -18,7 +19,7 @@ function(cli_test tool name)
   set(one RC STDIN STDERR STDERR_REGEX STDOUT STDOUT_REGEX)
   set(multi ARGS FILES REPEAT CHECK1 CHECK2 CHECK3 CHECK4 CHECK5 CHECK6)
   cmake_parse_arguments(T "OUT_EMPTY" "${one}" "${multi}" ${ARGN})
-  set(defs -DTOOL=$<TARGET_FILE:${tool}> -DCHECKER=$<TARGET_FILE:cli-check>
+  set(defs -DTOOL=${cli_bin}/${tool} -DCHECKER=$<TARGET_FILE:cli-check>
            -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/work/${tool}/${name}
            -DDATA=${PROJECT_SOURCE_DIR}/testdata)
   if(T_OUT_EMPTY)

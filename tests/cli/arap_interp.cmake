@@ -87,7 +87,7 @@ foreach(case "bar_270.json;m.gltf" "bar_270.json;m.glb" "human_airplane_png.json
   set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${ai}/gltf-${out})
   add_test(NAME "cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator"
     COMMAND sh -c "command -v node >/dev/null || { echo 'node not found: skipped'; exit 77; }; \
-mkdir -p '${work}' && '$<TARGET_FILE:arap-interp>' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
+mkdir -p '${work}' && '${cli_bin}/arap-interp' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
 --frames 24 --gltf '${work}/${out}' -o /dev/null && \
 node '${PROJECT_SOURCE_DIR}/scripts/validate-gltf.mjs' '${work}/${out}'")
   set_tests_properties("cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator" PROPERTIES

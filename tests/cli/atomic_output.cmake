@@ -26,7 +26,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     foreach(mode fail kill)
       set(name "cli: ${tool}: no data loss: ${mode} while writing keeps the old ${target}")
       add_test(NAME "${name}"
-               COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DMODE=${mode}
+               COMMAND ${CMAKE_COMMAND} -DTOOL=${cli_bin}/${tool} -DMODE=${mode}
                        -DBASH=${MORPHKIT_BASH} -DTARGET_FILE=${target} "-DARGS=${joined}"
                        -DDATA=${PROJECT_SOURCE_DIR}/testdata
                        -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/work/atomic/${tool}-${mode}

@@ -87,9 +87,9 @@ if(TARGET ct-triangulate AND TARGET ct-refine AND TARGET arap-interp)
   set(t ${PROJECT_SOURCE_DIR}/testdata/morph-render)
   add_test(NAME "cli: ${mr}: pipeline ct-triangulate | ct-refine | arap-interp | morph-render"
     COMMAND sh -c "set -e; rm -rf '${work}'; mkdir -p '${work}'; \
-'$<TARGET_FILE:ct-triangulate>' '${s}/human.png' '${s}/airplane.png' --vertices 48 \
-| '$<TARGET_FILE:ct-refine>' - --min-angle 20 | '$<TARGET_FILE:arap-interp>' - --frames 6 \
-| '$<TARGET_FILE:morph-render>' - --source-image '${t}/source_64.png' \
+'${cli_bin}/ct-triangulate' '${s}/human.png' '${s}/airplane.png' --vertices 48 \
+| '${cli_bin}/ct-refine' - --min-angle 20 | '${cli_bin}/arap-interp' - --frames 6 \
+| '${cli_bin}/morph-render' - --source-image '${t}/source_64.png' \
   --target-image '${t}/target_64.png' --image-frame 128x128 --view image --size 128x128 \
   -o '${work}/frame_%04d.png' --sheet '${work}/sheet.png' --video '${work}/m.gif'; \
 test -s '${work}/frame_0005.png' && test -s '${work}/sheet.png' && test -s '${work}/m.gif'")

@@ -89,12 +89,12 @@ if(TARGET arap-interp AND TARGET morph-render)
   set(name "cli: ${pd}: pipeline pose-deform | arap-interp | morph-render --color-by part")
   add_test(NAME "${name}"
     COMMAND sh -c "set -e; rm -rf '${work}'; mkdir -p '${work}'; \
-'$<TARGET_FILE:pose-deform>' '${PROJECT_SOURCE_DIR}/testdata/pose-deform/mesh.json' \
+'${cli_bin}/pose-deform' '${PROJECT_SOURCE_DIR}/testdata/pose-deform/mesh.json' \
   --skeleton '${PROJECT_SOURCE_DIR}/testdata/pose-deform/calibration.json' \
   --posture '${PROJECT_SOURCE_DIR}/testdata/pose-deform/reach.csv' --frame 60 \
-| '$<TARGET_FILE:arap-interp>' - --frames 5 -o '${work}/frames.json'; \
+| '${cli_bin}/arap-interp' - --frames 5 -o '${work}/frames.json'; \
 grep -q '\"depth\": \\[' '${work}/frames.json'; grep -q '\"part_names\": \\[\"torso\"' '${work}/frames.json'; \
-'$<TARGET_FILE:morph-render>' '${work}/frames.json' --color-by part --size 128x128 \
+'${cli_bin}/morph-render' '${work}/frames.json' --color-by part --size 128x128 \
   --sheet '${work}/sheet.png' -o '${work}/f_%02d.png'; test -s '${work}/sheet.png' && test -s '${work}/f_04.png'")
   set_tests_properties("${name}" PROPERTIES LABELS "cli;${pd}")
 endif()
