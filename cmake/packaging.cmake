@@ -10,11 +10,13 @@ set(CPACK_PACKAGE_VENDOR morphkit)
 set(CPACK_PACKAGE_CONTACT "morphkit maintainers <maintainers@users.noreply.morphkit.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "planar shape morphing and Kinect posture correction tools")
-set(CPACK_PACKAGE_DESCRIPTION
-    "Compatible triangulation of two shapes (polygons or silhouette images), compatible\
- refinement, as-rigid-as-possible interpolation (JSON, OBJ and glTF frames), textured rendering\
- (PNG sequences, contact sheets, GIF) and Kinect posture correction with local mixtures of\
- Gaussian processes; one small tool per step, with manual pages and a Snakemake batch workflow.")
+# The long description, after the summary line: lines of at most 80 characters for dpkg.
+string(JOIN "\n" CPACK_DEBIAN_PACKAGE_DESCRIPTION
+  "Compatible triangulation of two shapes (polygons or silhouette images),"
+  "compatible refinement, as-rigid-as-possible interpolation (JSON, OBJ and"
+  "glTF frames), textured rendering (PNG sequences, contact sheets, GIF) and"
+  "Kinect posture correction with local mixtures of Gaussian processes; one"
+  "small tool per step, with manual pages and a Snakemake batch workflow.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # morphkit_<version>-<release>_<arch>.deb

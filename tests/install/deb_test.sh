@@ -71,7 +71,14 @@ done
 echo "deb: ${#tools[@]} tools, $pages manual pages, the documentation and the workflow, all under /usr"
 
 dpkg-deb -x "$deb" root
-if found=$(grep -rl --fixed-strings "$build" root); then fail "packaged files name $build: $found"; fi
+# Nothing may lead back to the build: no text file names it, no executable has it as RPATH.
+while IFS= read -r -d '' f; do
+  if [[ $(head -c 4 "$f" | od -An -c | tr -d ' ') == '177ELF' ]]; then
+    ! readelf -d "$f" | grep -E '(RPATH|RUNPATH)' | grep -qF "$build" || fail "$f: RPATH into $build"
+  elif grep -qF "$build" "$f"; then
+    fail "packaged file $f names $build"
+  fi
+done < <(find root -type f -print0)
 # Every shared library a tool needs must come from a declared dependency.
 declare -A declared=()
 for alt in $(sed 's/([^)]*)//g; s/[,|]/ /g' <<<"$depends"); do declared[$alt]=1; done
