@@ -3,7 +3,8 @@
 # The posture evaluation of thesis 5.3 on simulated pairs (posture-sim): trains on walk, wave and
 # turn (seed 1, SECONDS each), corrects held-out clips of the same motions with other seeds
 # (2 and 3: other step lengths, phases and noise), and prints the eq. 5.23 error in cm per
-# motion for: raw Kinect; the two trivial baselines, (a) the per-joint mean training offset and
+# motion for: raw Kinect; the Kinect SDK's Holt smoothing (default preset) and the one-euro filter,
+# which need no model; the two trivial baselines, (a) the per-joint mean training offset and
 # (b) k-nearest neighbours (k = 5), both on every training sample (taken from the full-GP model,
 # which keeps them all); the local GP mixture with the terms of Table 5.5 (S, S+T, S+R, S+T+R),
 # with the eq. 5.10 weights, incremental, with eq. 5.20's undamped constant velocity and with a
@@ -48,7 +49,8 @@ done
 
 S=(--w-temporal 0 --w-reliability 0)
 # row NAME MODEL MOTIONS -- posture-correct options: the mean eq. 5.23 error (cm) per motion;
-# an @ in MODEL stands for the motion (without_@.json: the model trained without it).
+# an @ in MODEL stands for the motion (without_@.json: the model trained without it); MODEL none
+# runs posture-correct without a model (the filters).
 row() {
   local name="$1" model="$2" list="$3"
   shift 3
@@ -56,7 +58,10 @@ row() {
   for m in $list; do
     for s in "${seeds[@]}"; do
       local input="test_${m}_$s.k.csv"
-      if [[ "$model" != raw ]]; then
+      if [[ "$model" == none ]]; then  # a filter without a model (--method holt, one-euro)
+        "$bin/posture-correct" "$input" "$@" -o corrected.csv
+        input=corrected.csv
+      elif [[ "$model" != raw ]]; then
         "$bin/posture-correct" "${model//@/$m}" "$input" "$@" -o corrected.csv
         input=corrected.csv
       fi
@@ -76,6 +81,8 @@ row() {
 echo "eq. 5.23 error (cm), held-out seeds ${seeds[*]}, ${seconds} s per clip; training ${seconds} s per motion"
 printf '%-34s %7s %7s %7s %7s\n' method walk wave turn mean
 row "Kinect (raw)" raw "${motions[*]}"
+row "Kinect SDK Holt smoothing" none "${motions[*]}" --method holt
+row "one-euro filter" none "${motions[*]}" --method one-euro
 row "(a) mean offset" full.json "${motions[*]}" --method mean-offset "${S[@]}"
 row "(b) kNN, k = 5" full.json "${motions[*]}" --method knn "${S[@]}"
 row "LGP  S" lgp.json "${motions[*]}" "${S[@]}"
