@@ -45,6 +45,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   atomic_test(arap-interp frames.json ${D}/arap-interp/human_airplane.json --frames 10
               -o @OUT@/frames.json)
   atomic_test(posture-sim mocap.csv --seconds 2 -k /dev/null -m @OUT@/mocap.csv)
+  atomic_test(skeleton-convert kinect.csv ${D}/skeleton-convert/azure.csv --from azure
+              -o @OUT@/kinect.csv)
   atomic_test(posture-train model.json --pair ${D}/posture/walk_kinect.csv
               ${D}/posture/walk_mocap.csv --regions 4 --samples 10 -o @OUT@/model.json)
   atomic_test(morph-render sheet.png ${D}/morph-render/human_airplane_frames.json
