@@ -7,6 +7,7 @@
 #include "formats/format_error.h"
 #include "formats/format_number.h"
 #include "formats/output_file.h"
+#include "formats/skeleton_csv_stream.h"
 
 namespace morphkit {
 namespace {
@@ -51,6 +52,10 @@ SkeletonSequence read_joint_rows(const std::string& path, const JointRowsLayout&
   std::string line;
   bool first = true;
   for (int l = 1; std::getline(in, line); ++l) {
+    if (line.size() > kMaxSkeletonCsvLineBytes) {
+      throw FormatError(name, "line " + std::to_string(l) + ": longer than " +
+                                  std::to_string(kMaxSkeletonCsvLineBytes >> 10) + " KiB (limit)");
+    }
     const std::vector<std::string> f = fields_of(line);
     if (f.empty() || f[0].rfind('#', 0) == 0) continue;
     const auto fail = [&](std::size_t c, const std::string& problem) {

@@ -8,6 +8,7 @@
 #include "formats/format_error.h"
 #include "formats/format_number.h"
 #include "formats/output_file.h"
+#include "formats/skeleton_csv_stream.h"
 
 namespace morphkit {
 namespace {
@@ -32,6 +33,10 @@ SkeletonSequence read_msr_action3d_skeletons(const std::string& path, double rat
   std::string line;
   static const char* kColumns[] = {"x", "y", "z", "confidence"};
   for (int l = 1; std::getline(in, line); ++l) {
+    if (line.size() > kMaxSkeletonCsvLineBytes) {
+      throw FormatError(name, "line " + std::to_string(l) + ": longer than " +
+                                  std::to_string(kMaxSkeletonCsvLineBytes >> 10) + " KiB (limit)");
+    }
     std::istringstream words(line);
     std::vector<std::string> f;
     for (std::string w; words >> w;) f.push_back(w);
