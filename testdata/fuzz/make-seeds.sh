@@ -9,7 +9,7 @@ bin="${MORPHKIT_BUILD_DIR:-build}/bin"
 f=testdata/fuzz
 for t in fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json fuzz_skeleton_csv \
   fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json \
-  fuzz_asf_amc fuzz_v3d; do
+  fuzz_asf_amc fuzz_v3d fuzz_kinect_recording fuzz_kinect_joint_map_json; do
   mkdir -p "$f/$t"
   rm -f "$f/$t"/seed_*
 done
@@ -73,6 +73,16 @@ c=testdata/posture/clips
 { cat "$c/tiny.asf"; printf '\000'; cat "$c/bad_count.amc"; } >"$f/fuzz_asf_amc/seed_bad_count"
 cp "$c/tiny.v3d" "$f/fuzz_v3d/seed_tiny.v3d"
 cp "$c/bad_number.v3d" "$f/fuzz_v3d/seed_bad_number.v3d"
+# Kinect recordings: a format byte (0 utkinect, 1 msr-action3d, 2 kinect2, 3 azure), then the
+# file (tests/fuzz/fuzz_kinect_recording.cpp); joint maps as they are.
+r=testdata/skeleton-convert
+{ printf '\002'; cat "$r/kinect2.txt"; } >"$f/fuzz_kinect_recording/seed_kinect2"
+{ printf '\003'; cat "$r/azure.csv"; } >"$f/fuzz_kinect_recording/seed_azure"
+{ printf '\001'; for i in $(seq 20); do echo "0.$i 0.5 2.5 1"; done; } \
+  >"$f/fuzz_kinect_recording/seed_msr"
+{ printf '\000'; echo -n "1"; for i in $(seq 20); do echo -n " 0.$i 0.5 2.5"; done; echo; } \
+  >"$f/fuzz_kinect_recording/seed_utkinect"
+for m in "$r"/joint_map*.json; do cp "$m" "$f/fuzz_kinect_joint_map_json/seed_$(basename "$m")"; done
 
 # Posture model: a small model trained on the simulated walk.
 "$bin/posture-sim" --motion walk --seconds 2 -k "$tmp/k2.csv" -m "$tmp/m2.csv"
