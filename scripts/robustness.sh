@@ -182,6 +182,15 @@ run posture-sim "AMC: a value missing" --clip "$P/clips/bad_count.amc" -k out/k.
 run posture-sim "AMC: 10^8 frames after resampling" --clip "$P/clips/tiny.amc" --clip-rate 0.000001 -k out/k.csv -m out/m.csv
 run posture-sim "V3D: not a number" --clip "$P/clips/bad_number.v3d" -k out/k.csv -m out/m.csv
 run posture-sim "clip: unknown extension" --clip "$D/polygons/square.json" -k out/k.csv -m out/m.csv
+S=$D/skeleton-convert
+run skeleton-convert "missing recording" nope.txt --from kinect2 -o out/k.csv
+run skeleton-convert "kinect2: a field missing" "$S/kinect2_field_count.txt" --from kinect2 -o out/k.csv
+run skeleton-convert "azure: inf" "$S/azure_inf.csv" --from azure -o out/k.csv
+run skeleton-convert "joint map: unknown joint" "$S/azure.csv" --from azure --joint-map "$S/joint_map_unknown_source.json" -o out/k.csv
+run skeleton-convert "joint map: a mesh file" "$S/azure.csv" --from azure --joint-map "$M" -o out/k.csv
+run skeleton-convert "azure: 2 million columns" million_columns.csv --from azure -o out/k.csv
+run skeleton-convert "msr-action3d: line of 64 MB" long_line.csv --from msr-action3d -o out/k.csv
+run skeleton-convert "utkinect: a polygon file" "$D/polygons/square.json" --from utkinect -o out/k.csv
 run posture-sim "output into a missing folder" --seconds 1 -k missing/k.csv -m out/m.csv
 run posture-sim "--seconds -1" --seconds -1 -k out/k.csv -m out/m.csv
 if [[ -f "$P/walk_model.json" ]]; then
@@ -226,6 +235,7 @@ run pose-deform "skeleton: a mesh file" "$Q/mesh.json" --skeleton "$Q/mesh.json"
   echo "| silhouette image | 256 MiB file; 32768 pixels a side, 2^26 (8192 x 8192) in all, checked from the PNG/GIF/BMP/PNM/JPEG header before decoding, after decoding for others | \`formats/silhouette.h\`, \`formats/read_polygon.h\` |"
   echo "| BVH | 500,000 frames in the file and after resampling; joints 256 deep; channels Xposition..Zrotation only | \`formats/bvh.cpp\` |"
   echo "| ASF/AMC, V3D | 500,000 frames in the file and after resampling; ASF: 1,000 bones | \`formats/asf_amc.cpp\`, \`formats/v3d.cpp\` |"
+  echo "| Kinect recordings (skeleton-convert) | 64 KiB a line (MSR Action3D, Kinect v2, Azure rows); 1,000,000 frames; joint map JSON 1 MiB | \`formats/joint_rows.cpp\`, \`formats/msr_action3d_skeletons.cpp\`, \`formats/json_kinect_joint_map.cpp\` |"
   echo "| skeleton CSV | 64 KiB a line (so millions of columns are refused before they are held); 1,000,000 rows where the whole file is held (posture-correct streams: no row limit) | \`formats/skeleton_csv_stream.h\`, \`formats/skeleton_csv.h\` |"
   echo "| posture model JSON | 512 MiB file | \`formats/json_gp_model.h\` |"
   echo "| calibration-skeleton JSON | 1 MiB file | \`formats/json_calibration_skeleton.h\` |"
