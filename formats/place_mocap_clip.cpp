@@ -16,6 +16,9 @@ SkeletonSequence place_mocap_clip(const std::vector<Skeleton>& raw, double frame
   if (!(frame_time > 0) || !std::isfinite(frame_time)) {
     throw InvalidInput("a mocap clip needs a positive frame time");
   }
+  if (!(o.rate > 0) || !std::isfinite(o.rate)) {
+    throw InvalidInput("a mocap clip needs a positive output rate");
+  }
   Eigen::Vector3d f = forward;
   if (f.isZero()) {
     const Skeleton& s = raw[0];

@@ -26,8 +26,8 @@ struct MocapPlacement {
 ///   to take it from the first frame: the horizontal normal of the left-to-right axis of the
 ///   hips plus the shoulders (left minus right, crossed with +y)
 /// @return frames 0, 1, ... at times i / rate up to the clip's duration; no states
-/// @throws InvalidInput if raw is empty, frame_time is not positive or the forward direction
-///   is vertical or zero
+/// @throws InvalidInput if raw is empty, frame_time or placement.rate is not positive, or the
+///   forward direction is vertical or zero
 SkeletonSequence place_mocap_clip(const std::vector<Skeleton>& raw, double frame_time,
                                   const Eigen::Vector3d& forward, const MocapPlacement& placement);
 

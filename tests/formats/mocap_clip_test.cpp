@@ -105,6 +105,9 @@ TEST_CASE("mocap clip: placement turns the subject to face the camera at the dis
   }
   CHECK_THROWS_AS(place_mocap_clip({}, 0.1, sideways, o), InvalidInput);
   CHECK_THROWS_AS(place_mocap_clip(raw, 0, sideways, o), InvalidInput);
+  o.rate = -30;
+  CHECK_THROWS_AS(place_mocap_clip(raw, 0.1, sideways, o), InvalidInput);
+  o.rate = 30;
   CHECK_THROWS_AS(place_mocap_clip(raw, 0.1, Eigen::Vector3d::UnitY(), o), InvalidInput);
 }
 
