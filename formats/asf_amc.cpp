@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/asf_amc.h"
+#include "formats/parse_finite_number.h"
 
 #include <array>
 #include <cmath>
@@ -50,14 +51,8 @@ std::vector<Line> split_lines(const std::string& text) {
 }
 
 double number(const std::string& file, int line, const std::string& w) {
-  std::size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(w, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != w.size() || !std::isfinite(v)) fail(file, line, "expected a number, got '" + w + "'");
+  if (!parse_finite_number(w, v)) fail(file, line, "expected a number, got '" + w + "'");
   return v;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/bvh.h"
+#include "formats/parse_finite_number.h"
 
 #include <algorithm>
 #include <array>
@@ -63,14 +64,8 @@ public:
   }
   double number() {
     const std::string w = word();
-    std::size_t used = 0;
     double v = 0;
-    try {
-      v = std::stod(w, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != w.size() || !std::isfinite(v)) fail("expected a number, got '" + w + "'");
+    if (!parse_finite_number(w, v)) fail("expected a number, got '" + w + "'");
     return v;
   }
   void expect(const std::string& w) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/joint_rows.h"
+#include "formats/parse_finite_number.h"
 
 #include <cmath>
 #include <sstream>
@@ -25,16 +26,6 @@ std::vector<std::string> fields_of(const std::string& line) {
     }
   }
   return fields;
-}
-
-bool parse_number(const std::string& w, double& v) {
-  std::size_t used = 0;
-  try {
-    v = std::stod(w, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == w.size() && std::isfinite(v);
 }
 
 }  // namespace
@@ -63,7 +54,7 @@ SkeletonSequence read_joint_rows(const std::string& path, const JointRowsLayout&
                                   " (" + column_name(c) + "): " + problem);
     };
     double v = 0;
-    if (first && !parse_number(f[0], v)) {
+    if (first && !parse_finite_number(f[0], v)) {
       first = false;
       continue;  // a header line
     }
@@ -76,7 +67,7 @@ SkeletonSequence read_joint_rows(const std::string& path, const JointRowsLayout&
     }
     std::vector<double> values(expected);
     for (std::size_t c = 0; c < expected; ++c) {
-      if (!parse_number(f[c], values[c])) fail(c, "not a finite number: '" + f[c] + "'");
+      if (!parse_finite_number(f[c], values[c])) fail(c, "not a finite number: '" + f[c] + "'");
     }
     if (!seq.times.empty() && !(values[0] > seq.times.back())) {
       fail(0, "time " + format_number(values[0]) + " is not after the previous row's " +

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/msr_action3d_skeletons.h"
+#include "formats/parse_finite_number.h"
 
 #include <array>
 #include <cmath>
@@ -48,13 +49,7 @@ SkeletonSequence read_msr_action3d_skeletons(const std::string& path, double rat
     }
     std::array<double, 4> v{};
     for (int c = 0; c < 4; ++c) {
-      std::size_t used = 0;
-      try {
-        v[c] = std::stod(f[c], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != f[c].size() || !std::isfinite(v[c])) {
+      if (!parse_finite_number(f[c], v[c])) {
         throw FormatError(name, where + "column " + std::to_string(c + 1) + " (" + kColumns[c] +
                                     "): not a finite number: '" + f[c] + "'");
       }

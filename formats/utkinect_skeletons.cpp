@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/utkinect_skeletons.h"
+#include "formats/parse_finite_number.h"
 
 #include <cmath>
 #include <sstream>
@@ -21,14 +22,8 @@ SkeletonSequence read_utkinect_skeletons(const std::string& path, const Utkinect
     std::vector<double> v;
     std::string word;
     while (fields >> word) {
-      std::size_t used = 0;
       double x = 0;
-      try {
-        x = std::stod(word, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != word.size() || !std::isfinite(x)) {
+      if (!parse_finite_number(word, x)) {
         throw FormatError(path, "line " + std::to_string(l) + ": column " +
                                     std::to_string(v.size() + 1) + ": not a finite number: '" +
                                     word + "'");

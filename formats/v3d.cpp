@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/v3d.h"
+#include "formats/parse_finite_number.h"
 
 #include <array>
 #include <cmath>
@@ -86,14 +87,8 @@ SkeletonSequence read_v3d_skeletons(const std::string& path, const V3dOptions& o
     if (static_cast<double>(raw.size()) >= kMaxFrames) fail(l, "more than 500000 frames (limit)");
     const auto value = [&](std::size_t c) {
       const std::string w = trim(f[c]);
-      std::size_t used = 0;
       double v = 0;
-      try {
-        v = std::stod(w, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (w.empty() || used != w.size() || !std::isfinite(v)) {
+      if (!parse_finite_number(w, v)) {
         fail(l, "column " + std::to_string(c + 1) + " (" + trim(names[c]) + " " + trim(axes[c]) +
                     "): not a finite number: '" + w + "'");
       }

@@ -21,17 +21,8 @@ for cmd in cpack dpkg-deb dpkg-shlibdeps readelf; do
   fi
 done
 
-rm -rf "$work"
-mkdir -p "$work"
-work=$(cd "$work" && pwd)
-# Installing writes BUILD_DIR/install_manifest.txt: keep the one of the user's own install.
-manifest=$build/install_manifest.txt
-if [[ -f $manifest ]]; then
-  cp -p "$manifest" "$work/install_manifest.saved"
-  trap 'mv -f "$work/install_manifest.saved" "$manifest"' EXIT
-else
-  trap 'rm -f "$manifest"' EXIT
-fi
+# shellcheck source=tests/install/work_dir.sh
+source "$(dirname "${BASH_SOURCE[0]}")/work_dir.sh"
 cd "$work"
 cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work" >cpack.log 2>&1 ||
   { cat cpack.log; fail "cpack failed"; }

@@ -16,17 +16,8 @@ shift 4
 tools=("$@")
 fail() { echo "install test: $*" >&2; exit 1; }
 
-rm -rf "$work"
-mkdir -p "$work"
-work=$(cd "$work" && pwd)
-# Installing writes BUILD_DIR/install_manifest.txt: keep the one of the user's own install.
-manifest=$build/install_manifest.txt
-if [[ -f $manifest ]]; then
-  cp -p "$manifest" "$work/install_manifest.saved"
-  trap 'mv -f "$work/install_manifest.saved" "$manifest"' EXIT
-else
-  trap 'rm -f "$manifest"' EXIT
-fi
+# shellcheck source=tests/install/work_dir.sh
+source "$(dirname "${BASH_SOURCE[0]}")/work_dir.sh"
 cmake --install "$build" --prefix "$work/staged" >"$work/install.log" 2>&1 ||
   { cat "$work/install.log"; fail "cmake --install failed"; }
 mv "$work/staged" "$work/prefix"

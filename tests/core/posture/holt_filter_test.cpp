@@ -6,23 +6,19 @@
 
 #include "core/errors.h"
 #include "core/posture/random.h"
+#include "support/test_skeletons.h"
 
 using namespace morphkit;
+using morphkit::test::shifted_skeleton;
+using morphkit::test::with_noise;
 
-namespace {
-
-Skeleton at(double x) {
-  Skeleton s = Skeleton::Zero();
-  for (int j = 0; j < kJointCount; ++j) s.row(j) << x + j, 0.1 * j, 3.0;
-  return s;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("holt filter: a still skeleton stays where it is", "[posture]") {
   HoltFilter f;
   const JointStates tracked = JointStates::Constant(2);
-  for (int i = 0; i < 10; ++i) CHECK((f.filter(at(0), tracked) - at(0)).norm() < 1e-12);
+  for (int i = 0; i < 10; ++i)
+    CHECK((f.filter(shifted_skeleton(0), tracked) - shifted_skeleton(0)).norm() < 1e-12);
 }
 
 TEST_CASE("holt filter: never further than the max deviation from the raw joint", "[posture]") {
@@ -31,9 +27,7 @@ TEST_CASE("holt filter: never further than the max deviation from the raw joint"
   Random r(3);
   JointStates states = JointStates::Constant(2);
   for (int i = 0; i < 200; ++i) {
-    Skeleton raw = at(0.02 * i);
-    for (int j = 0; j < kJointCount; ++j)
-      for (int c = 0; c < 3; ++c) raw(j, c) += 0.05 * r.normal();
+    const Skeleton raw = with_noise(shifted_skeleton(0.02 * i), 0.05, r);
     states[3] = i % 7 == 0 ? 1 : 2;
     const Skeleton out = f.filter(raw, states);
     for (int j = 0; j < kJointCount; ++j) {
@@ -49,10 +43,8 @@ TEST_CASE("holt filter: reduces jitter around a constant-velocity motion", "[pos
   const JointStates tracked = JointStates::Constant(2);
   double raw_error = 0, filtered_error = 0;
   for (int i = 0; i < 300; ++i) {
-    const Skeleton truth = at(0.005 * i);
-    Skeleton raw = truth;
-    for (int j = 0; j < kJointCount; ++j)
-      for (int c = 0; c < 3; ++c) raw(j, c) += 0.01 * r.normal();
+    const Skeleton truth = shifted_skeleton(0.005 * i);
+    const Skeleton raw = with_noise(truth, 0.01, r);
     const Skeleton out = f.filter(raw, tracked);
     if (i < 30) continue;
     raw_error += (raw - truth).rowwise().norm().mean();
@@ -64,15 +56,15 @@ TEST_CASE("holt filter: reduces jitter around a constant-velocity motion", "[pos
 TEST_CASE("holt filter: a not-tracked joint keeps the last output and restarts", "[posture]") {
   HoltFilter f;
   JointStates states = JointStates::Constant(2);
-  const Skeleton first = f.filter(at(0), states);
-  Skeleton raw = at(1);
+  const Skeleton first = f.filter(shifted_skeleton(0), states);
+  Skeleton raw = shifted_skeleton(1);
   raw(4, 0) = std::nan("");
   states[4] = 0;
   const Skeleton second = f.filter(raw, states);
   CHECK(second.row(4) == first.row(4));
   states[4] = 2;
   // Restarted: the first frame after a gap is taken as it is.
-  CHECK((f.filter(at(2), states).row(4) - at(2).row(4)).norm() < 1e-12);
+  CHECK((f.filter(shifted_skeleton(2), states).row(4) - shifted_skeleton(2).row(4)).norm() < 1e-12);
 }
 
 TEST_CASE("holt filter: options out of range", "[posture]") {

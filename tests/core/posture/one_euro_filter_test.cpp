@@ -6,16 +6,13 @@
 
 #include "core/errors.h"
 #include "core/posture/random.h"
+#include "support/test_skeletons.h"
 
 using namespace morphkit;
+using morphkit::test::shifted_skeleton;
+using morphkit::test::with_noise;
 
 namespace {
-
-Skeleton at(double x) {
-  Skeleton s = Skeleton::Zero();
-  for (int j = 0; j < kJointCount; ++j) s.row(j) << x + j, 0.1 * j, 3.0;
-  return s;
-}
 
 // Mean joint error of the filter against the truth after a warm-up, for noise `sigma` around a
 // motion of `speed` m/s.
@@ -24,10 +21,8 @@ double error(OneEuroFilter f, double speed, double sigma, double* raw_error) {
   const JointStates tracked = JointStates::Constant(2);
   double e = 0, raw = 0;
   for (int i = 0; i < 300; ++i) {
-    const Skeleton truth = at(speed * i / 30);
-    Skeleton x = truth;
-    for (int j = 0; j < kJointCount; ++j)
-      for (int c = 0; c < 3; ++c) x(j, c) += sigma * r.normal();
+    const Skeleton truth = shifted_skeleton(speed * i / 30);
+    const Skeleton x = with_noise(truth, sigma, r);
     const Skeleton out = f.filter(x, tracked);
     if (i < 30) continue;
     e += (out - truth).rowwise().norm().mean();
@@ -42,7 +37,8 @@ double error(OneEuroFilter f, double speed, double sigma, double* raw_error) {
 TEST_CASE("one-euro filter: a still skeleton stays where it is", "[posture]") {
   OneEuroFilter f;
   const JointStates tracked = JointStates::Constant(2);
-  for (int i = 0; i < 10; ++i) CHECK((f.filter(at(0), tracked) - at(0)).norm() < 1e-12);
+  for (int i = 0; i < 10; ++i)
+    CHECK((f.filter(shifted_skeleton(0), tracked) - shifted_skeleton(0)).norm() < 1e-12);
 }
 
 TEST_CASE("one-euro filter: removes jitter at rest, follows fast motion", "[posture]") {
@@ -61,8 +57,8 @@ TEST_CASE("one-euro filter: removes jitter at rest, follows fast motion", "[post
 TEST_CASE("one-euro filter: a not-tracked joint keeps the last output", "[posture]") {
   OneEuroFilter f;
   JointStates states = JointStates::Constant(2);
-  const Skeleton first = f.filter(at(0), states);
-  Skeleton raw = at(1);
+  const Skeleton first = f.filter(shifted_skeleton(0), states);
+  Skeleton raw = shifted_skeleton(1);
   raw(7, 2) = std::nan("");
   const Skeleton second = f.filter(raw, states);
   CHECK(second.row(7) == first.row(7));
