@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/posture/fit_bone_lengths.h"
 #include "core/posture/joint_features.h"
 #include "core/posture/median.h"
 #include "core/posture/normalisation.h"
@@ -17,7 +18,10 @@
 namespace morphkit {
 
 PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOptions& options)
-    : model_(std::move(model)), options_(options), subject_(bone_lengths(model_.reference)) {
+    : model_(std::move(model)),
+      options_(options),
+      subject_(bone_lengths(model_.reference)),
+      output_filter_(options.output_filter) {
   if (model_.joints.size() != static_cast<std::size_t>(kJointCount)) {
     throw InvalidInput("posture model has " + std::to_string(model_.joints.size()) +
                        " joints, not 20");
@@ -137,10 +141,13 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     }
   }
   if (options_.subject_lengths) {
-    Eigen::Matrix<bool, kJointCount, 1> tracked;
-    tracked[0] = false;
-    for (int j = 1; j < kJointCount; ++j) tracked[j] = st[j] == 2 && st[kJointParent[j]] == 2;
-    subject_.add(bone_lengths(k), tracked);
+    Eigen::Matrix<bool, kJointCount, 1> tracked, inferred;
+    tracked[0] = inferred[0] = false;
+    for (int j = 1; j < kJointCount; ++j) {
+      tracked[j] = st[j] == 2 && st[kJointParent[j]] == 2;
+      inferred[j] = !tracked[j] && st[j] >= 1 && st[kJointParent[j]] >= 1;
+    }
+    subject_.add(bone_lengths(k), tracked, inferred);
   }
   const BoneLengths reference = bone_lengths(model_.reference);
   BoneLengths l0 = reference;
@@ -226,10 +233,16 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     const BoneLengths subject = subject_.estimate();
     if (subject != reference) M += retarget(M, subject) - retarget(M, reference);
   }
+  if (options_.rigid_bones) {
+    M = fit_bone_lengths(
+        M, symmetric_bone_lengths(options_.subject_lengths ? subject_.estimate() : reference));
+  }
   out.skeleton = t.invert(M);
 
   raw_.push_back(k);
   corrected_.push_back(out.skeleton);
+  if (options_.smooth_output)
+    out.skeleton = output_filter_.filter(out.skeleton, JointStates::Constant(2));
   if (raw_.size() > 2) raw_.pop_front();
   if (corrected_.size() > 2) corrected_.pop_front();
   ++frames_;

@@ -5,6 +5,7 @@
 
 #include "core/posture/joint_reliability.h"
 #include "core/posture/nearest_neighbour_offsets.h"
+#include "core/posture/one_euro_filter.h"
 #include "core/posture/posture_energy.h"
 #include "core/posture/posture_model.h"
 #include "core/posture/subject_bone_lengths.h"
@@ -64,6 +65,17 @@ struct PostureCorrectorOptions {
   /// the correction falls back smoothly to the temporal and reliability terms, that is toward
   /// the observation. 0: off (the GP's own variance alone).
   double novelty_scale = 0;
+  /// The corrected skeleton gets rigid, symmetric bones: fitted (fit_bone_lengths(), joints
+  /// moved as little as the lengths need) to the subject's estimated lengths (the reference's
+  /// without subject_lengths), each left/right pair at its mean. A real body does not stretch;
+  /// the offsets of eq. 5.22 are found joint by joint and do not keep bone lengths.
+  bool rigid_bones = true;
+  /// The corrected stream through a one-euro filter (OneEuroFilter with these options) before it
+  /// is returned: the offsets of eq. 5.22 come from local models that take turns frame by frame,
+  /// and a Kinect's jitter passes through them. The temporal term still uses the unfiltered
+  /// corrections. false: no filter.
+  bool smooth_output = false;
+  OneEuroFilterOptions output_filter;
 };
 
 /// One corrected frame.
@@ -102,6 +114,7 @@ private:
   BoneLengths calibration_sum_ = BoneLengths::Zero();
   BoneLengths calibration_count_ = BoneLengths::Zero();
   SubjectBoneLengths subject_;
+  OneEuroFilter output_filter_;
   std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space
   std::deque<Skeleton> corrected_;  // last two corrected frames, camera space
   // Per tracking state (0 tracked or not tracked, 1 inferred) and joint: the median squared

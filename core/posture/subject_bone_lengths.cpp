@@ -30,24 +30,40 @@ SubjectBoneLengths::SubjectBoneLengths(const BoneLengths& reference, double corr
 }
 
 void SubjectBoneLengths::add(const BoneLengths& lengths,
-                             const Eigen::Matrix<bool, kJointCount, 1>& tracked) {
+                             const Eigen::Matrix<bool, kJointCount, 1>& tracked,
+                             const Eigen::Matrix<bool, kJointCount, 1>& inferred) {
   for (int j = 1; j < kJointCount; ++j) {
-    if (!tracked[j] || !(lengths[j] > 0) || !std::isfinite(lengths[j])) continue;
-    count_[j] += 1;
-    sum_[j] += lengths[j];
-    sum2_[j] += lengths[j] * lengths[j];
+    if (!(lengths[j] > 0) || !std::isfinite(lengths[j])) continue;
+    if (tracked[j]) {
+      tracked_.add(j, lengths[j]);
+    } else if (inferred[j]) {
+      inferred_.add(j, lengths[j]);
+    }
   }
 }
 
+SubjectBoneLengths::Moments SubjectBoneLengths::used() const {
+  Moments m = tracked_;
+  for (int j = 1; j < kJointCount; ++j) {
+    if (m.count[j] < 2) {
+      m.count[j] = inferred_.count[j], m.sum[j] = inferred_.sum[j], m.sum2[j] = inferred_.sum2[j];
+    }
+  }
+  return m;
+}
+
 double SubjectBoneLengths::scale() const {
+  const Moments m = used();
   std::vector<double> ratios;
   for (int j = 1; j < kJointCount; ++j) {
-    if (count_[j] > 0) ratios.push_back(sum_[j] / count_[j] / reference_[j]);
+    if (m.count[j] > 0) ratios.push_back(m.sum[j] / m.count[j] / reference_[j]);
   }
   return ratios.empty() ? 1.0 : median(ratios);
 }
 
 BoneLengths SubjectBoneLengths::estimate() const {
+  const Moments m = used();
+  const BoneLengths &count_ = m.count, &sum_ = m.sum, &sum2_ = m.sum2;
   // The relative squared errors of the bone means, then the size s, shrunk toward 1 alike.
   BoneLengths mean = reference_, error2 = BoneLengths::Zero();
   double scale_error2 = 0;

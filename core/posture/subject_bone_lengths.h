@@ -33,8 +33,13 @@ public:
                               double drift = 0.15, double size_tolerance = 0.03);
 
   /// Adds one frame's bone lengths (metres); `tracked[j]` says whether bone j (joint j and its
-  /// parent both tracked) is measured in this frame.
-  void add(const BoneLengths& lengths, const Eigen::Matrix<bool, kJointCount, 1>& tracked);
+  /// parent both tracked) is measured in this frame, `inferred[j]` whether it is only inferred
+  /// (either joint reported as inferred). A bone uses its inferred lengths only while it has
+  /// fewer than two tracked ones: some trackers never report a joint as tracked (MSR Action3D
+  /// gives its feet confidence 0 in nearly every frame), and a guess beats the reference there.
+  void add(const BoneLengths& lengths, const Eigen::Matrix<bool, kJointCount, 1>& tracked,
+           const Eigen::Matrix<bool, kJointCount, 1>& inferred =
+               Eigen::Matrix<bool, kJointCount, 1>::Zero());
 
   /// The estimate, metres (s l_ref until a bone has been seen twice).
   BoneLengths estimate() const;
@@ -44,7 +49,13 @@ public:
 private:
   BoneLengths reference_;
   double correlation_frames_, drift_, size_tolerance_;
-  BoneLengths count_ = BoneLengths::Zero(), sum_ = BoneLengths::Zero(), sum2_ = BoneLengths::Zero();
+  struct Moments {
+    BoneLengths count = BoneLengths::Zero(), sum = BoneLengths::Zero(), sum2 = BoneLengths::Zero();
+    void add(int j, double l) { count[j] += 1, sum[j] += l, sum2[j] += l * l; }
+  };
+  /// The tracked moments of each bone, or its inferred ones while it has fewer than two tracked.
+  Moments used() const;
+  Moments tracked_, inferred_;
 };
 
 }  // namespace morphkit

@@ -119,6 +119,10 @@ inline void add_args(CLI::App& app, Args& a) {
                  "correction falls back to the observation (0: off)")
       ->check(CLI::Range(0.0, 1e12))
       ->capture_default_str();
+  app.add_flag("--smooth-output", c.smooth_output,
+               "Pass the corrected stream through a one-euro filter (--min-cutoff, --beta, ...)");
+  app.add_flag("--stretchy-bones{false}", c.rigid_bones,
+               "Leave the bone lengths as the joint offsets make them (no rigid, symmetric fit)");
   app.add_flag("--reference-output{false}", c.subject_lengths,
                "Keep the model's reference bone lengths in the output, not the subject's");
   app.add_flag("--reference-lengths", c.reference_lengths,
@@ -167,6 +171,7 @@ inline void add_args(CLI::App& app, Args& a) {
     } else if (a.model.empty()) {
       throw CLI::ValidationError("MODEL", "is required (unless --method holt or one-euro)");
     }
+    a.corrector.output_filter = a.one_euro;
     a.corrector.spatial = method == "mean-offset" ? SpatialPredictor::kMeanOffset
                           : method == "knn"       ? SpatialPredictor::kNearestNeighbours
                                                   : SpatialPredictor::kGp;
