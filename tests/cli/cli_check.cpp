@@ -6,6 +6,9 @@
 //   cli-check obj FILE --mesh MESH.json [--side source|target]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
 //   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
+//   cli-check same FILE OTHER                (byte-identical files)
+//   cli-check gp-model FILE [--binary] [--same-as OTHER]   (a posture model, either format;
+//                                            --same-as: the same numbers as OTHER's model)
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -17,8 +20,11 @@
 
 #include "core/interpolation/frame_quality.h"
 #include "core/triangulation/check_compatible_mesh.h"
+#include "formats/binary_gp_model.h"
 #include "formats/json_compatible_mesh.h"
+#include "formats/json_gp_model.h"
 #include "formats/json_morph_frames.h"
+#include "formats/read_gp_model_file.h"
 #include "formats/read_polygon.h"
 
 namespace {
@@ -153,6 +159,30 @@ void check_frames(const std::string& file, const std::string& mesh_file, int cou
   }
 }
 
+std::string file_bytes(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  expect(static_cast<bool>(in), file + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void check_same(const std::string& file, const std::string& other) {
+  expect(file_bytes(file) == file_bytes(other), file + " and " + other + " differ");
+}
+
+// Compared through their JSON text, which holds every number exactly.
+void check_gp_model(const std::string& file, bool binary, const std::string& same_as) {
+  const std::string bytes = file_bytes(file);
+  expect(!binary || bytes.compare(0, 8, morphkit::kGpModelBinaryMagic) == 0,
+         file + ": not a binary model (no magic)");
+  std::ostringstream a, b;
+  morphkit::write_gp_model_json(a, morphkit::read_gp_model_file(file));
+  if (same_as.empty()) return;
+  morphkit::write_gp_model_json(b, morphkit::read_gp_model_file(same_as));
+  expect(a.str() == b.str(), file + " and " + same_as + " hold different models");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -188,6 +218,15 @@ int main(int argc, char** argv) {
   png->add_option("FILE", file)->required();
   png->add_option("--min-width", min_width);
   png->add_option("--min-height", min_height);
+  std::string other;
+  CLI::App* same = app.add_subcommand("same", "Two byte-identical files");
+  same->add_option("FILE", file)->required();
+  same->add_option("OTHER", other)->required();
+  bool binary = false;
+  CLI::App* gp_model = app.add_subcommand("gp-model", "A posture model, JSON or binary");
+  gp_model->add_option("FILE", file)->required();
+  gp_model->add_flag("--binary", binary, "must be the binary format");
+  gp_model->add_option("--same-as", other, "a model file holding the same model");
   CLI11_PARSE(app, argc, argv);
   try {
     if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
@@ -195,6 +234,8 @@ int main(int argc, char** argv) {
     if (obj->parsed()) check_obj(file, mesh_file, side);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);
     if (png->parsed()) check_png(file, min_width, min_height);
+    if (same->parsed()) check_same(file, other);
+    if (gp_model->parsed()) check_gp_model(file, binary, other);
   } catch (const std::exception& e) {
     std::cerr << "cli-check: " << e.what() << '\n';
     return 1;

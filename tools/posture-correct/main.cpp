@@ -5,10 +5,11 @@
 #include <string>
 
 #include "core/errors.h"
-#include "formats/json_gp_model.h"
 #include "formats/output_file.h"
+#include "formats/read_gp_model_file.h"
 #include "formats/report.h"
 #include "formats/skeleton_csv_stream.h"
+#include "formats/write_gp_model.h"
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"
 #include "tools/posture-correct/args.h"
@@ -47,7 +48,7 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   if (a.filter == Filter::kHolt) return run_filter(a, HoltFilter(a.holt), log);
   if (a.filter == Filter::kOneEuro) return run_filter(a, OneEuroFilter(a.one_euro), log);
-  PostureCorrector corrector(read_gp_model_json(a.model), a.corrector);
+  PostureCorrector corrector(read_gp_model_file(a.model), a.corrector);
   SkeletonCsvReader reader(a.kinect, /*allow_nan=*/true);
   long frames = 0;
   double reliability = 0;
@@ -88,8 +89,9 @@ int run(const Args& a) {
     write_file_atomically(a.report, [&](std::ostream& o) { o << r.to_json(); });
   }
   if (!a.save_model.empty()) {
-    write_file_atomically(a.save_model,
-                          [&](std::ostream& o) { write_gp_model_json(o, corrector.model()); });
+    write_file_atomically(a.save_model, [&](std::ostream& o) {
+      write_gp_model(o, corrector.model(), a.save_model);  // binary for a .mkgp name
+    });
   }
   return 0;
 }

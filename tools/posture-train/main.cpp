@@ -9,11 +9,11 @@
 #include "core/errors.h"
 #include "core/posture/train_posture_model.h"
 #include "formats/format_number.h"
-#include "formats/json_gp_model.h"
 #include "formats/output_file.h"
 #include "formats/pair_list.h"
 #include "formats/report.h"
 #include "formats/skeleton_csv.h"
+#include "formats/write_gp_model.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/progress_bar.h"
@@ -67,7 +67,7 @@ int run(const Args& a) {
   bar.finish();
 
   std::ostringstream json;
-  write_gp_model_json(json, model);
+  write_gp_model(json, model, a.output);  // binary for a .mkgp name, JSON otherwise
   Report r;
   r.set("tool", kTool);
   r.set("pairs", static_cast<int>(pairs.size()));
