@@ -22,6 +22,18 @@ std::string got(const nlohmann::json& v) { return std::string(", got ") + v.type
 
 JsonChecker::Json JsonChecker::parse(std::istream& in, std::size_t limit_bytes) const {
   std::string text;
+  // A file's size, reserved at once: growing the string by doubling costs twice the page faults
+  // (a tenth of a second for a 20 MB posture model). A pipe cannot seek: it grows.
+  std::streambuf* buffer_in = in.rdbuf();
+  const std::streampos here = buffer_in->pubseekoff(0, std::ios::cur, std::ios::in);
+  const std::streampos end = buffer_in->pubseekoff(0, std::ios::end, std::ios::in);
+  if (here != std::streampos(-1) && end != std::streampos(-1)) {
+    if (buffer_in->pubseekpos(here, std::ios::in) != here) fail("", "read error: cannot seek");
+    const std::streamoff size = end - here;
+    if (size > 0 && static_cast<std::size_t>(size) <= limit_bytes) {
+      text.reserve(static_cast<std::size_t>(size));
+    }
+  }
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));

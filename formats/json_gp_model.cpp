@@ -41,21 +41,39 @@ void write_matrix(std::ostream& out, const Eigen::MatrixXd& M, const std::string
   out << "]";
 }
 
+// Element paths ("models[3].regions[7].inputs[12][4]") are built only for an error message:
+// built for each of the million numbers of a large model, they took about a tenth of the read.
+double read_number(const JsonChecker& check, const Json& x, const std::string& at, long i,
+                   long k = -1) {
+  if (x.is_number()) return x.get<double>();
+  const std::string row = JsonChecker::index(at, static_cast<std::size_t>(i));
+  return check.number(x, k < 0 ? row : JsonChecker::index(row, static_cast<std::size_t>(k)));
+}
+
+const Json& sized_array(const JsonChecker& check, const Json& v, const std::string& at, long size,
+                        long i = -1) {
+  if (!v.is_array() || v.size() != static_cast<std::size_t>(size)) {
+    check.array(v, i < 0 ? at : JsonChecker::index(at, static_cast<std::size_t>(i)), size);
+  }
+  return v;
+}
+
 Eigen::RowVectorXd read_row(const JsonChecker& check, const Json& v, const std::string& at,
                             long size) {
-  check.array(v, at, size);
-  Eigen::RowVectorXd r(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) r[i] = check.number(v[i], JsonChecker::index(at, i));
+  sized_array(check, v, at, size);
+  Eigen::RowVectorXd r(size);
+  for (long i = 0; i < size; ++i) r[i] = read_number(check, v[i], at, i);
   return r;
 }
 
 Eigen::MatrixXd read_matrix(const JsonChecker& check, const Json& v, const std::string& at,
                             long rows, long cols, bool lower = false) {
-  check.array(v, at, rows);
+  sized_array(check, v, at, rows);
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(rows, cols);
   for (long i = 0; i < rows; ++i) {
-    const std::string ai = JsonChecker::index(at, i);
-    M.row(i).head(lower ? i + 1 : cols) = read_row(check, v[i], ai, lower ? i + 1 : cols);
+    const long size = lower ? i + 1 : cols;
+    const Json& row = sized_array(check, v[i], at, size, i);
+    for (long k = 0; k < size; ++k) M(i, k) = read_number(check, row[k], at, i, k);
   }
   return M;
 }

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -89,8 +90,14 @@ void write_bytes_atomically(const std::string& path, const std::string& bytes) {
 namespace {
 
 // The whole stream, refused as soon as it passes max_bytes (so an endless input stops there).
-std::string read_bounded(std::istream& in, const std::string& name, std::size_t max_bytes) {
+// `expected_bytes`, the size of a regular file, is reserved at once: growing the string by
+// doubling costs twice the page faults, a tenth of a second for a 20 MB posture model.
+std::string read_bounded(std::istream& in, const std::string& name, std::size_t max_bytes,
+                         std::uintmax_t expected_bytes = 0) {
   std::string text;
+  if (expected_bytes > 0 && expected_bytes <= max_bytes) {
+    text.reserve(static_cast<std::size_t>(expected_bytes));
+  }
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     if (text.size() + static_cast<std::size_t>(in.gcount()) > max_bytes) {
@@ -116,7 +123,9 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   if (status.type() == fs::file_type::directory) throw FormatError(path, "is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FormatError(path, "cannot open: " + errno_text());
-  return read_bounded(in, path, max_bytes);
+  const std::uintmax_t size =
+      status.type() == fs::file_type::regular ? fs::file_size(path, ec) : std::uintmax_t{0};
+  return read_bounded(in, path, max_bytes, ec ? 0 : size);
 }
 
 }  // namespace morphkit
