@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/binary_gp_model.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "core/errors.h"
@@ -13,6 +18,8 @@
 
 namespace morphkit {
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr std::size_t kMagicBytes = sizeof kGpModelBinaryMagic - 1;
 // The model's own version, as the JSON "version": 2 added the tracking-state features.
@@ -71,13 +78,13 @@ std::string at_index(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
-// Reads the file held in memory, checking each size against the bytes left before using it.
+// Reads the file through a 64 KiB window (holding a copy of the whole file cost as much time in
+// page faults as the parsing), checking each size against the bytes left before using it.
 class Reader {
 public:
-  Reader(std::string name, const std::string& data)
-      : name_(std::move(name)),
-        data_(reinterpret_cast<const unsigned char*>(data.data())),
-        size_(data.size()) {}
+  /// `size`: the bytes the stream holds, known before reading.
+  Reader(std::string name, std::istream& in, std::size_t size)
+      : name_(std::move(name)), in_(in), size_(size), window_(std::size_t{1} << 16) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
     throw FormatError(name_, field.empty() ? problem : field + ": " + problem);
@@ -94,9 +101,12 @@ public:
                       " left");
     }
   }
+  /// The next n <= 64 KiB bytes, contiguous, valid until the next call.
   const unsigned char* take(std::size_t n, const std::string& field) {
     need(n, 1, field);
-    const unsigned char* p = data_ + pos_;
+    if (end_ - begin_ < n) refill(n, field);
+    const unsigned char* p = window_.data() + begin_;
+    begin_ += n;
     pos_ += n;
     return p;
   }
@@ -135,16 +145,20 @@ public:
     if (count > left() / 8) {  // the row's name only on failure: this loop reads every number
       need(count, 8, row < 0 ? field : at_index(field, static_cast<std::size_t>(row)));
     }
-    const unsigned char* b = data_ + pos_;
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::uint64_t bits = load64(b + 8 * i);
-      std::memcpy(out + i, &bits, 8);
-      if (!std::isfinite(out[i])) {
-        const std::string at = row < 0 ? field : at_index(field, static_cast<std::size_t>(row));
-        fail(count == 1 && row < 0 ? at : at_index(at, i), "not a finite number (NaN or infinity)");
+    for (std::size_t done = 0; done < count;) {
+      const std::size_t k = std::min(count - done, window_.size() / 8);
+      const unsigned char* b = take(8 * k, field);
+      for (std::size_t i = 0; i < k; ++i) {
+        const std::uint64_t bits = load64(b + 8 * i);
+        std::memcpy(out + done + i, &bits, 8);
+        if (!std::isfinite(out[done + i])) {
+          const std::string at = row < 0 ? field : at_index(field, static_cast<std::size_t>(row));
+          fail(count == 1 && row < 0 ? at : at_index(at, done + i),
+               "not a finite number (NaN or infinity)");
+        }
       }
+      done += k;
     }
-    pos_ += 8 * count;
   }
 
 private:
@@ -154,10 +168,24 @@ private:
     return v;
   }
 
+  // Moves the unread bytes to the front and reads up to the window's size, never past size_.
+  void refill(std::size_t n, const std::string& field) {
+    const std::size_t rest = end_ - begin_;
+    std::memmove(window_.data(), window_.data() + begin_, rest);
+    begin_ = 0;
+    end_ = rest;
+    const std::size_t want = std::min(window_.size() - rest, left() - rest);
+    in_.read(reinterpret_cast<char*>(window_.data() + rest), static_cast<std::streamsize>(want));
+    end_ += static_cast<std::size_t>(in_.gcount());
+    if (end_ < n) fail(field, "read error: the file is shorter than its size (changed meanwhile?)");
+  }
+
   std::string name_;
-  const unsigned char* data_;
+  std::istream& in_;
   std::size_t size_;
-  std::size_t pos_ = 0;
+  std::size_t pos_ = 0;  ///< bytes taken
+  std::vector<unsigned char> window_;
+  std::size_t begin_ = 0, end_ = 0;  ///< the unread bytes held in window_
 };
 
 double positive(Reader& in, const std::string& field, bool zero_ok) {
@@ -232,12 +260,32 @@ void write_gp_model_binary(std::ostream& out, const PostureModel& model) {
 
 PostureModel read_gp_model_binary(const std::string& path) {
   const std::string name = path == "-" ? "<stdin>" : path;
-  const std::string data = read_text_file(path, kMaxGpModelBinaryBytes);
-  Reader in(name, data);
-  if (data.size() < kMagicBytes || std::memcmp(data.data(), kGpModelBinaryMagic, kMagicBytes)) {
+  // A regular file streams; stdin, a pipe or a device is read whole first, for its size (and
+  // read_text_file() names what is wrong with a path that is no file).
+  std::error_code ec;
+  const bool regular = path != "-" && fs::is_regular_file(path, ec);
+  const std::uintmax_t file_size = regular ? fs::file_size(path, ec) : 0;
+  std::ifstream file;
+  std::istringstream whole;
+  std::size_t size = 0;
+  if (regular && !ec) {
+    if (file_size > kMaxGpModelBinaryBytes) {
+      throw FormatError(name, "file over the size limit of " +
+                                  std::to_string(kMaxGpModelBinaryBytes >> 20) + " MiB");
+    }
+    file.open(path, std::ios::binary);
+    if (!file) throw FormatError(name, "cannot open: " + std::string(std::strerror(errno)));
+    size = static_cast<std::size_t>(file_size);
+  } else {
+    const std::string data = read_text_file(path, kMaxGpModelBinaryBytes);
+    size = data.size();
+    whole.str(data);
+  }
+  Reader in(name, regular && !ec ? static_cast<std::istream&>(file) : whole, size);
+  if (in.left() < kMagicBytes ||
+      std::memcmp(in.take(kMagicBytes, "magic"), kGpModelBinaryMagic, kMagicBytes) != 0) {
     in.fail("", "not a binary posture model (wrong magic)");
   }
-  in.take(kMagicBytes, "magic");
   const std::uint32_t version = in.u32("version");
   if (version != kGpModelBinaryVersion) {
     in.fail("version", "unsupported binary model version " + std::to_string(version) +
