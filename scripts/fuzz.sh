@@ -37,11 +37,13 @@ fi
 echo "fuzz: build took $(($(date +%s) - start)) s"
 
 targets=(${FUZZ_TARGETS:-fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json
-  fuzz_skeleton_csv fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation
-  fuzz_calibration_skeleton_json fuzz_asf_amc fuzz_v3d})
+  fuzz_skeleton_csv fuzz_bvh fuzz_gp_model_json fuzz_gp_model_binary fuzz_silhouette
+  fuzz_triangulation fuzz_calibration_skeleton_json fuzz_asf_amc fuzz_v3d})
 max_len() {  # inputs large enough for an image or a model, small enough to stay fast
   case "$1" in
-    fuzz_silhouette | fuzz_gp_model_json | fuzz_skeleton_csv | fuzz_bvh) echo 65536 ;;
+    fuzz_silhouette | fuzz_gp_model_json | fuzz_gp_model_binary | fuzz_skeleton_csv | fuzz_bvh)
+      echo 65536
+      ;;
     *) echo 16384 ;;
   esac
 }

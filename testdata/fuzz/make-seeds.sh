@@ -8,7 +8,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 bin="${MORPHKIT_BUILD_DIR:-build}/bin"
 f=testdata/fuzz
 for t in fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json fuzz_skeleton_csv \
-  fuzz_bvh fuzz_gp_model_json fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json \
+  fuzz_bvh fuzz_gp_model_json fuzz_gp_model_binary fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json \
   fuzz_asf_amc fuzz_v3d; do
   mkdir -p "$f/$t"
   rm -f "$f/$t"/seed_*
@@ -78,6 +78,9 @@ cp "$c/bad_number.v3d" "$f/fuzz_v3d/seed_bad_number.v3d"
 "$bin/posture-sim" --motion walk --seconds 2 -k "$tmp/k2.csv" -m "$tmp/m2.csv"
 "$bin/posture-train" --pair "$tmp/k2.csv" "$tmp/m2.csv" --regions 1 --samples 4 --nearest 1 \
   -o "$f/fuzz_gp_model_json/seed_walk_small.json"
+# The same model in the binary format (converted: --save-model without learning).
+"$bin/posture-correct" "$f/fuzz_gp_model_json/seed_walk_small.json" "$tmp/k2.csv" -o /dev/null \
+  --save-model "$f/fuzz_gp_model_binary/seed_walk_small.mkgp"
 
 # Images: one option byte (threshold 127, tolerance 1) then the file.
 for i in testdata/silhouettes/{airplane.png,human.png,blob.pgm,cross.pgm} \

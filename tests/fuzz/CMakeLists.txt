@@ -14,8 +14,8 @@ target_link_libraries(morphkit_fuzz_libs PUBLIC Eigen3::Eigen
 
 set(MORPHKIT_FUZZ_TARGETS
   fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json fuzz_skeleton_csv fuzz_bvh
-  fuzz_gp_model_json fuzz_silhouette fuzz_triangulation fuzz_calibration_skeleton_json fuzz_asf_amc
-  fuzz_v3d)
+  fuzz_gp_model_json fuzz_gp_model_binary fuzz_silhouette fuzz_triangulation
+  fuzz_calibration_skeleton_json fuzz_asf_amc fuzz_v3d)
 foreach(name ${MORPHKIT_FUZZ_TARGETS})
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   target_link_libraries(${name} PRIVATE morphkit_fuzz_libs)
