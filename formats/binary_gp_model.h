@@ -3,7 +3,7 @@
 /// @file
 /// The binary posture model file (docs/formats.md, "Posture model binary"): the model of the
 /// JSON format (formats/json_gp_model.h) as little-endian integers and raw IEEE-754 doubles,
-/// read about 50 times faster. posture-train and posture-correct --save-model write it for an
+/// loaded about 8 times faster. posture-train and posture-correct --save-model write it for an
 /// output name ending in `.mkgp`; read_gp_model_file() reads either format by its content.
 #include <cstddef>
 #include <ostream>
@@ -35,7 +35,7 @@ void write_gp_model_binary(std::ostream& out, const PostureModel& model);
 PostureModel read_gp_model_binary(const std::string& path);
 
 /// Size limit of a binary model file (docs/robustness.md), the same as the JSON file's: a binary
-/// model is about 2.3 times smaller than its JSON text, so it admits larger models.
+/// model is about 2.8 times smaller than its JSON text, so it admits larger models.
 constexpr std::size_t kMaxGpModelBinaryBytes = std::size_t{512} << 20;
 
 }  // namespace morphkit

@@ -228,6 +228,7 @@ run pose-deform "skeleton: a mesh file" "$Q/mesh.json" --skeleton "$Q/mesh.json"
   echo "| ASF/AMC, V3D | 500,000 frames in the file and after resampling; ASF: 1,000 bones | \`formats/asf_amc.cpp\`, \`formats/v3d.cpp\` |"
   echo "| skeleton CSV | 64 KiB a line (so millions of columns are refused before they are held); 1,000,000 rows where the whole file is held (posture-correct streams: no row limit) | \`formats/skeleton_csv_stream.h\`, \`formats/skeleton_csv.h\` |"
   echo "| posture model JSON | 512 MiB file | \`formats/json_gp_model.h\` |"
+  echo "| posture model binary (.mkgp) | 512 MiB file; each declared count checked against the bytes left before allocating | \`formats/binary_gp_model.h\` |"
   echo "| calibration-skeleton JSON | 1 MiB file | \`formats/json_calibration_skeleton.h\` |"
   echo
   cat <<'MD'

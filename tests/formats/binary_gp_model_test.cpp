@@ -120,7 +120,7 @@ TEST_CASE("binary gp model: write -> read gives the model exactly, and the same 
   require_identical(back, small_model());
   CHECK(binary(back) == bytes);
   CHECK(json(back) == json(small_model()));
-  // About 2.3 times smaller than the JSON text.
+  // About 2.8 times smaller than the JSON text.
   CHECK(bytes.size() * 2 < json(small_model()).size());
 }
 

@@ -18,7 +18,7 @@ namespace morphkit::tools::posture_train {
 struct Args {
   std::vector<std::string> pairs;  ///< --pair KINECT MOCAP, flattened, repeatable
   std::string list;                ///< --list: a pair list file (docs/formats.md); "" reads none
-  std::string output;              ///< -o: model JSON, required
+  std::string output;              ///< -o: the model (binary for a .mkgp name), required
   std::string report;              ///< --report: per-joint statistics JSON; "" writes none
   PostureModelOptions model;       ///< --regions, --samples, --nearest, --budget, --seed, --full
   int seed = 1;                    ///< --seed (copied into model.mixture.seed)
@@ -34,7 +34,7 @@ inline void add_args(CLI::App& app, Args& a) {
   app.add_option("--list", a.list, "A file listing pairs, one 'KINECT MOCAP' per line")
       ->type_name("FILE")
       ->check(input_file());
-  app.add_option("-o,--output", a.output, "Model JSON to write (- is stdout)")
+  app.add_option("-o,--output", a.output, "Model to write, binary for .mkgp (- is stdout)")
       ->type_name("FILE")
       ->required()
       ->check(output_file());
