@@ -189,6 +189,7 @@ if [[ -f "$P/walk_model.json" ]]; then
   run posture-correct "model: a mesh file" "$M" "$P/walk_kinect.csv"
   run posture-correct "missing Kinect CSV" "$P/walk_model.json" nope.csv
   run posture-correct "CSV with 2 million columns" "$P/walk_model.json" million_columns.csv
+  run posture-correct "binary model cut short" "$P/truncated_model.mkgp" "$P/walk_kinect.csv"
 fi
 run posture-eval "missing CSV" nope.csv "$P/walk_mocap.csv"
 run posture-eval "CSV with 2 million columns" million_columns.csv "$P/walk_mocap.csv"
