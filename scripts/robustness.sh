@@ -198,6 +198,7 @@ if [[ -f "$P/walk_model.json" ]]; then
   run posture-correct "model: a mesh file" "$M" "$P/walk_kinect.csv"
   run posture-correct "missing Kinect CSV" "$P/walk_model.json" nope.csv
   run posture-correct "CSV with 2 million columns" "$P/walk_model.json" million_columns.csv
+  run posture-correct "binary model cut short" "$P/truncated_model.mkgp" "$P/walk_kinect.csv"
 fi
 run posture-eval "missing CSV" nope.csv "$P/walk_mocap.csv"
 run posture-eval "CSV with 2 million columns" million_columns.csv "$P/walk_mocap.csv"
@@ -238,6 +239,7 @@ run pose-deform "skeleton: a mesh file" "$Q/mesh.json" --skeleton "$Q/mesh.json"
   echo "| Kinect recordings (skeleton-convert) | 64 KiB a line (MSR Action3D, Kinect v2, Azure rows); 1,000,000 frames; joint map JSON 1 MiB | \`formats/joint_rows.cpp\`, \`formats/msr_action3d_skeletons.cpp\`, \`formats/json_kinect_joint_map.cpp\` |"
   echo "| skeleton CSV | 64 KiB a line (so millions of columns are refused before they are held); 1,000,000 rows where the whole file is held (posture-correct streams: no row limit) | \`formats/skeleton_csv_stream.h\`, \`formats/skeleton_csv.h\` |"
   echo "| posture model JSON | 512 MiB file | \`formats/json_gp_model.h\` |"
+  echo "| posture model binary (.mkgp) | 512 MiB file; each declared count checked against the bytes left before allocating | \`formats/binary_gp_model.h\` |"
   echo "| calibration-skeleton JSON | 1 MiB file | \`formats/json_calibration_skeleton.h\` |"
   echo
   cat <<'MD'
