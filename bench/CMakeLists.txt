@@ -1,3 +1,9 @@
+# The start-up floor of bench/startup.py: an empty program, without and with OpenCV.
+add_executable(startup_floor startup_floor.cpp)
+add_executable(startup_floor_opencv startup_floor.cpp)
+target_compile_definitions(startup_floor_opencv PRIVATE MORPHKIT_FLOOR_OPENCV)
+target_link_libraries(startup_floor_opencv PRIVATE morphkit_opencv)
+
 # Benchmarks (Google Benchmark): run with scripts/bench.sh. Skipped when the library is absent.
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
