@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "core/errors.h"
+#include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
 
@@ -65,15 +65,14 @@ void write_histogram_picture(const std::string& path, const Distribution& d,
   const int line = static_cast<int>(30 * scale) + 8;
   text(img, "0", {left - 4, bottom + line}, scale);
   text(img, number(range) + "+", {right - line, bottom + line}, scale);
-  text(img, o.x_label + "   mean " + number(d.mean) + " (red)   p90 " + number(d.p90) +
-                "   (orange)   max " + number(d.max),
+  text(img,
+       o.x_label + "   mean " + number(d.mean) + " (red)   p90 " + number(d.p90) +
+           "   (orange)   max " + number(d.max),
        {left, bottom + 2 * line}, scale);
   const double pct = total > 0 ? 100.0 * peak / total : 0.0;
   text(img, number(pct) + "%", {2, top + line / 2}, scale);
   if (!o.title.empty()) text(img, o.title, {left, top - line / 2}, scale);
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", img, png)) throw OutputError(path, "cannot encode PNG");
-  write_bytes_atomically(path, std::string(png.begin(), png.end()));
+  write_bytes_atomically(path, encode_bgr_png(img));
 }
 
 }  // namespace morphkit

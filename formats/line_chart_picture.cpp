@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
+#include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
 
@@ -82,9 +82,7 @@ void write_line_chart_picture(const std::string& path, const std::vector<LineSer
   text(o.x_label, {(left + right) / 2 - line, bottom + line}, kAxis);
   text(o.y_label, {left, top - line / 3}, kAxis);
   if (!o.title.empty()) text(o.title, {left, top - line - line / 3}, kAxis);
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", img, png)) throw OutputError(path, "cannot encode PNG");
-  write_bytes_atomically(path, std::string(png.begin(), png.end()));
+  write_bytes_atomically(path, encode_bgr_png(img));
 }
 
 }  // namespace morphkit

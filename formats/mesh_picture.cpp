@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
 #include "core/errors.h"
+#include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
 
@@ -150,20 +150,19 @@ void draw_panel(cv::Mat& panel, const char* title, const Points2& V, const Compa
 
   char caption[256];
   if (by_value) {
-    std::snprintf(caption, sizeof caption,
-                  "%s: %d vertices, %d triangles, min angle %.2f deg; colour: %s 0..%g, mean %.3g",
-                  title, static_cast<int>(V.rows()), static_cast<int>(mesh.triangles.rows()),
-                  mesh.triangles.rows() ? min_angle : 0.0, options.value_label.c_str(),
-                  options.value_max,
-                  mesh.triangles.rows() ? value_sum / static_cast<double>(mesh.triangles.rows())
-                                        : 0.0);
+    std::snprintf(
+        caption, sizeof caption,
+        "%s: %d vertices, %d triangles, min angle %.2f deg; colour: %s 0..%g, mean %.3g", title,
+        static_cast<int>(V.rows()), static_cast<int>(mesh.triangles.rows()),
+        mesh.triangles.rows() ? min_angle : 0.0, options.value_label.c_str(), options.value_max,
+        mesh.triangles.rows() ? value_sum / static_cast<double>(mesh.triangles.rows()) : 0.0);
   } else {
     std::snprintf(caption, sizeof caption,
-                "%s: %d vertices (%d Steiner), %d triangles, min angle %.2f deg, %d <= %g deg",
-                title, static_cast<int>(V.rows()),
-                static_cast<int>(V.rows()) - mesh.num_input_vertices,
-                static_cast<int>(mesh.triangles.rows()), mesh.triangles.rows() ? min_angle : 0.0,
-                thin, options.thin_angle_deg);
+                  "%s: %d vertices (%d Steiner), %d triangles, min angle %.2f deg, %d <= %g deg",
+                  title, static_cast<int>(V.rows()),
+                  static_cast<int>(V.rows()) - mesh.num_input_vertices,
+                  static_cast<int>(mesh.triangles.rows()), mesh.triangles.rows() ? min_angle : 0.0,
+                  thin, options.thin_angle_deg);
   }
   draw_caption(panel, caption, margin);
 }
@@ -191,9 +190,7 @@ void write_mesh_picture(const std::string& path, const CompatibleMesh& mesh,
   draw_panel(right, "target", mesh.target, mesh, options);
   cv::line(picture, cv::Point(size, 0), cv::Point(size, size - 1), cv::Scalar(200, 200, 200), 1);
 
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", picture, png)) throw OutputError(path, "cannot encode PNG");
-  write_bytes_atomically(path, std::string(png.begin(), png.end()));
+  write_bytes_atomically(path, encode_bgr_png(picture));
 }
 
 }  // namespace morphkit

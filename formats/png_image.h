@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// RGBA images as files: textures in (any format OpenCV's imgcodecs reads, and GIF), PNG out.
+/// RGBA images as files: textures in (PNG, JPEG, GIF, BMP, PNM: decode_image()), PNG out.
 #include <string>
 
 #include "core/render/rgba_image.h"
@@ -9,7 +9,7 @@
 namespace morphkit {
 
 /// Reads an image as 8-bit RGBA: grey becomes R = G = B, a missing alpha channel 255, 16-bit
-/// channels are scaled to 8 bits. GIF goes through decode_gif() (first frame, grey levels).
+/// channels are scaled to 8 bits (ImageMode::kNative). GIF: the first frame, grey levels.
 /// @throws FormatError if the file is missing, unreadable or cannot be decoded.
 RgbaImage read_rgba_image(const std::string& path);
 

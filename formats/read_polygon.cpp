@@ -16,8 +16,8 @@
 namespace morphkit {
 namespace {
 
-const char* const kImageExtensions[] = {".png", ".gif", ".pgm",  ".pbm", ".ppm",  ".pnm", ".bmp",
-                                        ".dib", ".jpg", ".jpeg", ".tif", ".tiff", ".webp"};
+const char* const kImageExtensions[] = {".png", ".gif", ".pgm", ".pbm", ".ppm",
+                                        ".pnm", ".bmp", ".dib", ".jpg", ".jpeg"};
 
 std::string lowercase_extension(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -57,7 +57,7 @@ PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& opti
     return read_silhouette(path, options);
   }
   throw FormatError(path, (ext.empty() ? "no file extension" : "unknown file type '" + ext + "'") +
-                              " (expected .json or an image: .png, .gif, .pgm, .bmp, .jpg, .tif)");
+                              " (expected .json or an image: .png, .gif, .pgm, .bmp, .jpg)");
 }
 
 }  // namespace morphkit

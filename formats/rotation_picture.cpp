@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "core/errors.h"
+#include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
 
@@ -83,9 +83,7 @@ void write_rotation_picture(const std::string& path, const MorphFrames& m,
     cv::putText(picture, text, cv::Point(p * size + margin, size + caption / 2),
                 cv::FONT_HERSHEY_SIMPLEX, size / 900.0, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
   }
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", picture, png)) throw OutputError(path, "PNG encoding failed");
-  write_bytes_atomically(path, std::string(png.begin(), png.end()));
+  write_bytes_atomically(path, encode_bgr_png(picture));
 }
 
 }  // namespace morphkit

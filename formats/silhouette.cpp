@@ -1,23 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/silhouette.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
 #include "core/errors.h"
 #include "formats/format_error.h"
-#include "formats/gif_decoder.h"
+#include "formats/image_decoder.h"
 #include "formats/output_file.h"
 
 namespace morphkit {
@@ -235,59 +231,15 @@ void check_image_size(unsigned long long width, unsigned long long height,
   }
 }
 
-// libpng and OpenCV print their own diagnostics on stderr while decoding a corrupt file; the tools
-// promise exactly one error line, so stderr points at /dev/null for the duration of the decode
-// (the failure itself is reported by the FormatError below). Inputs are decoded before any
-// worker thread starts, so nothing else is silenced.
-class QuietStderr {
-public:
-  QuietStderr() : saved_(::dup(STDERR_FILENO)) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
-  }
-  ~QuietStderr() {
-    if (saved_ < 0) return;
-    ::dup2(saved_, STDERR_FILENO);
-    ::close(saved_);
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
-private:
-  int saved_;
-};
-
-GreyImage decode_image(const std::string& bytes, const std::string& path) {
+GreyImage decode_silhouette_image(const std::string& bytes, const std::string& path) {
   const auto [declared_width, declared_height] = header_size(bytes);
   check_image_size(declared_width, declared_height, path);
-  if (bytes.compare(0, 4, "GIF8") == 0) {
-    GreyImage gif = decode_gif(bytes, path);
-    check_image_size(gif.width, gif.height, path);
-    return gif;
-  }
-  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw FormatError(path, "image file over 2 GB");
-  }
-  const cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8UC1,
-                        const_cast<char*>(bytes.data()));
-  cv::Mat grey;
-  try {
-    const QuietStderr quiet;
-    if (!bytes.empty()) grey = cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    // OpenCV refuses some corrupt or oversized files by throwing rather than returning empty.
-    throw FormatError(path, "cannot decode image (" + e.err + ")");
-  }
-  if (grey.empty()) throw FormatError(path, "cannot decode image");
-  check_image_size(grey.cols, grey.rows, path);
+  DecodedImage decoded = decode_image(bytes, path, ImageMode::kGrey);
+  check_image_size(decoded.width, decoded.height, path);
   GreyImage image;
-  image.width = grey.cols;
-  image.height = grey.rows;
-  image.pixels.resize(grey.total());
-  for (int y = 0; y < grey.rows; ++y) {
-    std::copy_n(grey.ptr<std::uint8_t>(y), grey.cols, image.pixels.data() + y * grey.cols);
-  }
+  image.width = decoded.width;
+  image.height = decoded.height;
+  image.pixels = std::move(decoded.pixels);
   return image;
 }
 
@@ -339,7 +291,7 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
 }
 
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options) {
-  const GreyImage image = decode_image(read_text_file(path, kMaxImageFileBytes), path);
+  const GreyImage image = decode_silhouette_image(read_text_file(path, kMaxImageFileBytes), path);
   PolygonInput input;
   input.polygon = trace_silhouette(image, options, path);
   input.kind = "image";

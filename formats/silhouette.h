@@ -28,14 +28,12 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
                          const std::string& name);
 
 /// Limits on silhouette images (decompression bombs): at most kMaxImageSide pixels a side and
-/// kMaxImagePixels in all (8192 x 8192). PNG, GIF, BMP, PNM and JPEG sizes are checked from the
-/// header before decoding; other formats after decoding (OpenCV's own cap, 2^30 pixels, applies
-/// while decoding them).
+/// kMaxImagePixels in all (8192 x 8192), checked from the header before decoding.
 constexpr int kMaxImageSide = 32768;
 constexpr long long kMaxImagePixels = 1LL << 26;
 
-/// Reads an image file (anything OpenCV's imgcodecs decodes: PNG, PGM/PPM, BMP, JPEG, TIFF...;
-/// and GIF through decode_gif()) as grey levels and traces it with trace_silhouette().
+/// Reads an image file (PNG, JPEG, GIF, BMP or PNM: decode_image() with ImageMode::kGrey) as grey
+/// levels and traces it with trace_silhouette().
 /// @throws FormatError if the file is missing, cannot be decoded, is over the size limits above,
 ///   or holds no usable shape.
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options);

@@ -8,8 +8,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build="${MORPHKIT_BUILD_DIR:-build}"
 
 packages=(cmake g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev nlohmann-json3-dev
-  libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev
-  libopencv-imgcodecs-dev libbenchmark-dev liblbfgspp-dev python3)
+  libcli11-dev libtinygltf-dev catch2 libopencv-core-dev libopencv-imgproc-dev libpng-dev
+  libjpeg62-turbo-dev libbenchmark-dev liblbfgspp-dev python3)
 
 source scripts/apt-packages.sh
 install_missing "build and test dependencies" "${packages[@]}"

@@ -26,7 +26,9 @@ function(morphkit_test_executable name)
 endfunction()
 
 morphkit_test_executable(core_tests DIRS core LIBS morphkit::core)
-morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core)
+# The image decoder tests write their PNG and JPEG files with libpng and libjpeg-turbo.
+morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core
+  morphkit_image_codecs)
 morphkit_test_executable(tools_tests DIRS tools LIBS morphkit_tools_common morphkit::formats morphkit::core)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)

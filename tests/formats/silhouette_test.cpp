@@ -34,7 +34,7 @@ void fill_disk(GreyImage& image, double cx, double cy, double r) {
   }
 }
 
-// Binary PGM (P5): decoded by OpenCV's imgcodecs, so read_silhouette's file path is exercised.
+// Binary PGM (P5): decoded by decode_pnm(), so read_silhouette's file path is exercised.
 std::string pgm(const GreyImage& image) {
   return "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n" +
          std::string(image.pixels.begin(), image.pixels.end());
@@ -234,7 +234,8 @@ TEST_CASE("read_polygon: an image file is traced in its pixel frame") {
 
   test::write_file(scratch.path("broken.png"), "not a png");
   CHECK(test::format_error_message([&] { read_polygon(scratch.path("broken.png")); }) ==
-        scratch.path("broken.png") + ": cannot decode image");
+        scratch.path("broken.png") +
+            ": cannot decode image (not a PNG, JPEG, GIF, BMP or PNM file)");
   test::write_file(scratch.path("empty.png"), "");
   CHECK_THROWS_AS(read_polygon(scratch.path("empty.png")), FormatError);
 }

@@ -10,7 +10,7 @@ add_library(morphkit_fuzz_libs STATIC ${fuzz_core_sources} ${fuzz_formats_source
 target_include_directories(morphkit_fuzz_libs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphkit_fuzz_libs PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL LBFGSpp::LBFGSpp nlohmann_json::nlohmann_json morphkit_opencv
-          TinyGLTF::TinyGLTF)
+          morphkit_image_codecs           TinyGLTF::TinyGLTF)
 
 set(MORPHKIT_FUZZ_TARGETS
   fuzz_polygon_json fuzz_compatible_mesh_json fuzz_morph_frames_json fuzz_skeleton_csv fuzz_bvh

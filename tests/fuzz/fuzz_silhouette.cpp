@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Silhouette images (formats/silhouette.h): decoding (OpenCV, or morphkit's GIF decoder when the
-// bytes start with "GIF8") and tracing. The first byte picks the threshold, the file type and the
-// simplify tolerance, so every option path is reached; the rest is the file. A traced polygon must
-// have at least 3 vertices inside the image.
+// Silhouette images (formats/silhouette.h): decoding (libpng, libjpeg-turbo, or morphkit's GIF,
+// BMP and PNM decoders, chosen by the first bytes) and tracing. The first byte picks the threshold,
+// the file type and the simplify tolerance, so every option path is reached; the rest is the file.
+// A traced polygon must have at least 3 vertices inside the image.
 #include <cstdlib>
 
 #include "core/errors.h"
