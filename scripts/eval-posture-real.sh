@@ -63,6 +63,15 @@ for r in "${recordings[@]}"; do
     tee -a rows.txt
 done
 echo
+# The means per dataset (UTKinect files are joints_*, MSR Action3D files *_skeleton3D).
+awk '{ d = ($1 ~ /^joints_/) ? "UTKinect" : "MSR Action3D"; k = d " " $2
+       a[k] += $3; b[k] += $4; c[k] += $5; e[k] += $6; ++n[k] } END {
+  split("raw holt one-euro mean-offset LGP", m, " ")
+  split("UTKinect|MSR Action3D", ds, "|")
+  for (x = 1; x <= 2; ++x) for (i = 1; i <= 5; ++i) { k = ds[x] " " m[i]; if (!n[k]) continue
+    printf "%-34s %-12s %9.3f %9.3f %9.3f %9.3f\n", "mean, " ds[x] " (" n[k] ")", m[i],
+      a[k]/n[k], b[k]/n[k], c[k]/n[k], e[k]/n[k] } }' rows.txt
+echo
 awk '{ s1[$2] += $3; s2[$2] += $4; s3[$2] += $5; s4[$2] += $6; ++c[$2] } END {
   split("raw holt one-euro mean-offset LGP", m, " ")
   printf "%-34s %-12s %9s %9s %9s %9s\n", "mean over recordings", "", "bone var", "asymmetry", "jitter", "displ."
