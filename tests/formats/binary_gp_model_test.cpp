@@ -14,6 +14,7 @@
 #include "formats/format_test_support.h"
 #include "formats/json_gp_model.h"
 #include "formats/read_gp_model_file.h"
+#include "formats/small_posture_model.h"
 #include "formats/write_gp_model.h"
 
 using namespace morphkit;
@@ -22,24 +23,9 @@ using morphkit::test::ScratchDir;
 
 namespace {
 
-const PostureModel& small_model() {
-  static const PostureModel model = [] {
-    ProceduralMotionOptions m;
-    m.kind = "turn", m.seconds = 2;
-    const std::vector<Skeleton> truth = procedural_motion(m);
-    PostureModelOptions o;
-    o.mixture.regions = 3, o.mixture.samples = 6, o.mixture.budget_kl = 0.1;
-    const KinectSimulation sim = simulate_kinect(truth);
-    return train_posture_model(sim.skeletons, sim.states, truth, o);
-  }();
-  return model;
-}
+const PostureModel& small_model() { return test::small_posture_model(); }
 
-std::string json(const PostureModel& m) {
-  std::ostringstream o;
-  write_gp_model_json(o, m);
-  return o.str();
-}
+std::string json(const PostureModel& m) { return test::gp_model_json(m); }
 
 std::string binary(const PostureModel& m) {
   std::ostringstream o;

@@ -7,6 +7,7 @@
 #include "core/posture/procedural_motion.h"
 #include "core/posture/train_posture_model.h"
 #include "formats/format_test_support.h"
+#include "formats/small_posture_model.h"
 
 using namespace morphkit;
 using morphkit::test::format_error_message;
@@ -14,24 +15,9 @@ using morphkit::test::ScratchDir;
 
 namespace {
 
-const PostureModel& small_model() {
-  static const PostureModel model = [] {
-    ProceduralMotionOptions m;
-    m.kind = "turn", m.seconds = 2;
-    const std::vector<Skeleton> truth = procedural_motion(m);
-    PostureModelOptions o;
-    o.mixture.regions = 3, o.mixture.samples = 6, o.mixture.budget_kl = 0.1;
-    const KinectSimulation sim = simulate_kinect(truth);
-    return train_posture_model(sim.skeletons, sim.states, truth, o);
-  }();
-  return model;
-}
+const PostureModel& small_model() { return test::small_posture_model(); }
 
-std::string json(const PostureModel& m) {
-  std::ostringstream o;
-  write_gp_model_json(o, m);
-  return o.str();
-}
+std::string json(const PostureModel& m) { return test::gp_model_json(m); }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const std::size_t at = s.find(from);
