@@ -38,8 +38,9 @@ struct Args {
 
 inline void add_args(CLI::App& app, Args& a) {
   PostureCorrectorOptions& c = a.corrector;
-  app.add_option("MODEL", a.model,
-                 "Posture model JSON from posture-train (none with --method holt or one-euro)")
+  app.add_option(
+         "MODEL", a.model,
+         "Posture model from posture-train, JSON or .mkgp (none with --method holt or one-euro)")
       ->check(input_file());
   app.add_option("KINECT", a.kinect, "Kinect skeleton CSV (- is stdin, the default)")
       ->check(input_file());
@@ -145,7 +146,8 @@ inline void add_args(CLI::App& app, Args& a) {
                  "--incremental: a local model takes no samples past this many")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  app.add_option("--save-model", a.save_model, "Write the (incrementally updated) model JSON")
+  app.add_option("--save-model", a.save_model,
+                 "Write the (incrementally updated) model: binary for a .mkgp name, else JSON")
       ->type_name("FILE")
       ->check(output_file());
   app.add_option("--report", a.report, "Write a summary JSON")
