@@ -10,7 +10,7 @@ namespace morphkit {
 Skeleton fit_bone_lengths(const Skeleton& s, const BoneLengths& lengths, int iterations) {
   if (iterations < 1) throw InvalidInput("fit bone lengths: iterations must be >= 1");
   for (int j = 1; j < kJointCount; ++j) {
-    if (!(lengths[j] > 0) || !std::isfinite(lengths[j])) {
+    if (!std::isfinite(lengths[j]) || lengths[j] <= 0) {
       throw InvalidInput("fit bone lengths: bone lengths must be > 0");
     }
   }

@@ -8,10 +8,12 @@
 namespace morphkit {
 
 HoltFilter::HoltFilter(const HoltFilterOptions& o) : options_(o) {
-  const bool ok = o.smoothing >= 0 && o.smoothing < 1 && o.correction >= 0 && o.correction <= 1 &&
-                  o.prediction >= 0 && std::isfinite(o.prediction) && o.jitter_radius > 0 &&
-                  std::isfinite(o.jitter_radius) && o.max_deviation > 0 &&
-                  std::isfinite(o.max_deviation);
+  // std::isfinite first: an ordered comparison with NaN raises FE_INVALID (trapped in tests).
+  const bool ok = std::isfinite(o.smoothing) && std::isfinite(o.correction) &&
+                  std::isfinite(o.prediction) && std::isfinite(o.jitter_radius) &&
+                  std::isfinite(o.max_deviation) && o.smoothing >= 0 && o.smoothing < 1 &&
+                  o.correction >= 0 && o.correction <= 1 && o.prediction >= 0 &&
+                  o.jitter_radius > 0 && o.max_deviation > 0;
   if (!ok) {
     throw InvalidInput(
         "Holt filter: smoothing must be in [0, 1), correction in [0, 1], prediction >= 0 and "

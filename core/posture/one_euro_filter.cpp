@@ -16,9 +16,10 @@ double alpha(double cutoff, double rate) { return 1 / (1 + rate / (2 * kPi * cut
 }  // namespace
 
 OneEuroFilter::OneEuroFilter(const OneEuroFilterOptions& o) : options_(o) {
-  const bool ok = o.rate > 0 && std::isfinite(o.rate) && o.min_cutoff > 0 &&
-                  std::isfinite(o.min_cutoff) && o.beta >= 0 && std::isfinite(o.beta) &&
-                  o.derivative_cutoff > 0 && std::isfinite(o.derivative_cutoff);
+  // std::isfinite first: an ordered comparison with NaN raises FE_INVALID (trapped in tests).
+  const bool ok = std::isfinite(o.rate) && std::isfinite(o.min_cutoff) && std::isfinite(o.beta) &&
+                  std::isfinite(o.derivative_cutoff) && o.rate > 0 && o.min_cutoff > 0 &&
+                  o.beta >= 0 && o.derivative_cutoff > 0;
   if (!ok) {
     throw InvalidInput(
         "one-euro filter: rate, minimum cutoff and derivative cutoff must be > 0, beta >= 0");

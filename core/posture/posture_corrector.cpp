@@ -39,7 +39,7 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
     throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
   }
-  if (!(options_.novelty_scale >= 0) || !std::isfinite(options_.novelty_scale)) {
+  if (!std::isfinite(options_.novelty_scale) || options_.novelty_scale < 0) {
     throw InvalidInput("posture corrector: novelty scale must be >= 0");
   }
   if (!(options_.temporal_damping >= 0 && options_.temporal_damping <= 1)) {

@@ -11,12 +11,13 @@ namespace morphkit {
 KinectSimulatorOptions random_kinect_errors(std::uint64_t seed, const KinectErrorRanges& r) {
   for (const double* range :
        {r.jitter, r.bone_drift, r.surface_bias, r.occlusion_bias, r.inferred_jitter}) {
-    if (!(range[0] >= 0 && range[0] <= range[1] && std::isfinite(range[1]))) {
+    if (!std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] < 0 ||
+        range[0] > range[1]) {
       throw InvalidInput("Kinect error ranges must be finite, >= 0 and in order");
     }
   }
-  if (!(r.confusion_probability >= 0 && r.confusion_probability <= 1 &&
-        r.confusion_inferred_probability >= 0 && r.confusion_inferred_probability <= 1)) {
+  const auto probability = [](double p) { return std::isfinite(p) && p >= 0 && p <= 1; };
+  if (!probability(r.confusion_probability) || !probability(r.confusion_inferred_probability)) {
     throw InvalidInput("Kinect error probabilities must be in [0, 1]");
   }
   // Its own stream: the noise of simulate_kinect() uses `seed` too, for other draws.

@@ -2,6 +2,7 @@
 #include "core/posture/scale_body.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/errors.h"
 #include "core/posture/retarget.h"
@@ -18,7 +19,9 @@ double lower_foot(const Skeleton& s) { return std::min(s(15, 1), s(19, 1)); }
 
 std::vector<Skeleton> scale_body(const std::vector<Skeleton>& frames, const BodyScale& scale) {
   for (double f : {scale.overall, scale.arms, scale.legs}) {
-    if (!(f > 0 && f <= 10)) throw InvalidInput("body scale factors must be in (0, 10]");
+    if (!std::isfinite(f) || f <= 0 || f > 10) {
+      throw InvalidInput("body scale factors must be in (0, 10]");
+    }
   }
   BoneLengths factor = BoneLengths::Constant(scale.overall);
   for (int j = 1; j < kJointCount; ++j) {

@@ -17,12 +17,12 @@ SubjectBoneLengths::SubjectBoneLengths(const BoneLengths& reference, double corr
       drift_(drift),
       size_tolerance_(size_tolerance) {
   for (int j = 1; j < kJointCount; ++j) {
-    if (!(reference[j] > 0) || !std::isfinite(reference[j])) {
+    if (!std::isfinite(reference[j]) || reference[j] <= 0) {
       throw InvalidInput("subject bone lengths: a reference bone is not > 0");
     }
   }
-  if (!(correlation_frames >= 1) || !std::isfinite(correlation_frames) || !(drift >= 0) ||
-      !std::isfinite(drift) || !(size_tolerance >= 0) || !std::isfinite(size_tolerance)) {
+  if (!std::isfinite(correlation_frames) || !std::isfinite(drift) ||
+      !std::isfinite(size_tolerance) || correlation_frames < 1 || drift < 0 || size_tolerance < 0) {
     throw InvalidInput(
         "subject bone lengths: correlation frames must be >= 1, drift and size tolerance >= 0");
   }
@@ -33,7 +33,7 @@ void SubjectBoneLengths::add(const BoneLengths& lengths,
                              const Eigen::Matrix<bool, kJointCount, 1>& tracked,
                              const Eigen::Matrix<bool, kJointCount, 1>& inferred) {
   for (int j = 1; j < kJointCount; ++j) {
-    if (!(lengths[j] > 0) || !std::isfinite(lengths[j])) continue;
+    if (!std::isfinite(lengths[j]) || lengths[j] <= 0) continue;
     if (tracked[j]) {
       tracked_.add(j, lengths[j]);
     } else if (inferred[j]) {

@@ -77,4 +77,7 @@ TEST_CASE("holt filter: options out of range", "[posture]") {
   o = {};
   o.prediction = -1;
   CHECK_THROWS_AS(HoltFilter(o), InvalidInput);
+  o = {};
+  o.max_deviation = std::nan("");
+  CHECK_THROWS_AS(HoltFilter(o), InvalidInput);
 }
