@@ -225,18 +225,17 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   if (temporal) temporal_seen_ = true;
   if (out.appended > 0) model_.options.incremental = true;
   appended_ += out.appended;
-  if (options_.subject_lengths) {
+  // The subject's bones, estimated once per frame (SubjectBoneLengths::estimate() is O(bones)
+  // but not free), the reference's without subject_lengths.
+  const BoneLengths subject = options_.subject_lengths ? subject_.estimate() : reference;
+  if (options_.subject_lengths && subject != reference) {
     // The posture M in the reference body, moved to the subject's: each joint by how much its
     // place along the bone chain changes with the lengths, so that M is kept as it is when the
     // subject is built like the reference (a retarget alone would re-chain M's bone directions
     // and carry the error of one joint down to its children).
-    const BoneLengths subject = subject_.estimate();
-    if (subject != reference) M += retarget(M, subject) - retarget(M, reference);
+    M += retarget(M, subject) - retarget(M, reference);
   }
-  if (options_.rigid_bones) {
-    M = fit_bone_lengths(
-        M, symmetric_bone_lengths(options_.subject_lengths ? subject_.estimate() : reference));
-  }
+  if (options_.rigid_bones) M = fit_bone_lengths(M, symmetric_bone_lengths(subject));
   out.skeleton = t.invert(M);
 
   raw_.push_back(k);

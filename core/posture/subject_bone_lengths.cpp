@@ -63,16 +63,16 @@ double SubjectBoneLengths::scale() const {
 
 BoneLengths SubjectBoneLengths::estimate() const {
   const Moments m = used();
-  const BoneLengths &count_ = m.count, &sum_ = m.sum, &sum2_ = m.sum2;
+  const BoneLengths &count = m.count, &sum = m.sum, &sum2 = m.sum2;
   // The relative squared errors of the bone means, then the size s, shrunk toward 1 alike.
   BoneLengths mean = reference_, error2 = BoneLengths::Zero();
   double scale_error2 = 0;
   int seen = 0;
   for (int j = 1; j < kJointCount; ++j) {
-    const double n = count_[j];
+    const double n = count[j];
     if (n < 2) continue;
-    mean[j] = sum_[j] / n;
-    const double variance = std::max(sum2_[j] / n - mean[j] * mean[j], 0.0) * n / (n - 1);
+    mean[j] = sum[j] / n;
+    const double variance = std::max(sum2[j] / n - mean[j] * mean[j], 0.0) * n / (n - 1);
     // Over a short stretch a slow drift looks like precision: at least the typical drift.
     const double relative = std::max(variance / (mean[j] * mean[j]), drift_ * drift_);
     error2[j] = relative / std::max(1.0, n / correlation_frames_);
@@ -92,7 +92,7 @@ BoneLengths SubjectBoneLengths::estimate() const {
   const BoneLengths prior = s * reference_;
   double tau2 = 0;
   for (int j = 1; j < kJointCount; ++j) {
-    if (count_[j] < 2) continue;
+    if (count[j] < 2) continue;
     const double d = mean[j] / prior[j] - 1;
     tau2 += d * d - error2[j];
   }
@@ -100,7 +100,7 @@ BoneLengths SubjectBoneLengths::estimate() const {
   BoneLengths l = prior;
   if (tau2 > 0) {
     for (int j = 1; j < kJointCount; ++j) {
-      if (count_[j] >= 2) l[j] = prior[j] + tau2 / (tau2 + error2[j]) * (mean[j] - prior[j]);
+      if (count[j] >= 2) l[j] = prior[j] + tau2 / (tau2 + error2[j]) * (mean[j] - prior[j]);
     }
   }
   return l;
