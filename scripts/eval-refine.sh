@@ -5,7 +5,8 @@
 # Usage: scripts/eval-refine.sh [-n VERTICES] [-a DEG] [-e EVERY] [-x "ARGS"] [-t "ARGS"] [-k] [-S] [DIR]
 #   DIR  folder with trainimageC_K.png (default ../shared/data/shapes/kimia99 from the repo root);
 #        when it is absent only the corpus is evaluated
-#   -n   silhouettes are resampled to this many boundary vertices (default 64)
+#   -n   silhouettes are resampled to this many boundary vertices (default 64); "native" keeps
+#        ct-triangulate's own contour (no --vertices)
 #   -a   ct-refine --min-angle (default 20)
 #   -e   evaluate only every EVERY-th Kimia-99 pair (default 1: all 352)
 #   -x   more ct-refine options, e.g. -x --no-remesh
@@ -36,7 +37,7 @@ while getopts "n:a:e:x:t:kSh" opt; do
     t) read -r -a tri_extra <<<"$OPTARG" ;;
     k) keep=1 ;;
     S) setup=0 ;;
-    *) sed -n '3,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    *) sed -n '3,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -84,7 +85,7 @@ fi
 for entry in "${inputs[@]}"; do
   read -r name src tgt <<<"$entry"
   resample=()
-  [[ "$name" == corpus-* ]] || resample=(--vertices "$vertices")
+  [[ "$name" == corpus-* || "$vertices" == native ]] || resample=(--vertices "$vertices")
   set +e
   "$triangulate" "$src" "$tgt" "${resample[@]}" "${tri_extra[@]}" -o "$work/$name.mesh.json" \
     --report "$work/$name.tri.json" 2>"$work/$name.err"
