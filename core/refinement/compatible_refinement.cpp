@@ -2,12 +2,14 @@
 #include "core/refinement/compatible_refinement.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/refinement/coarsen_compatible_mesh.h"
 #include "core/refinement/compatible_remesh.h"
 #include "core/refinement/refinement_mesh.h"
 #include "core/refinement/subdivide_compatible_mesh.h"
@@ -412,6 +414,20 @@ CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
     if (!(next.score > best.score) || !floors) break;
     next.result.subdivisions = level;
     best = std::move(next);
+  }
+  if (options.coarsen) {
+    RefinementMesh coarse(best.result.mesh);
+    std::array<double, 2> floor{};
+    for (int side = 0; side < 2; ++side)
+      floor[side] = std::min(best.result.target_angle[side], coarse.min_angle(side));
+    const CoarseningResult c = coarsen_compatible_mesh(coarse, floor, options.max_edge);
+    // A flip weighs both meshes' angles together, so each floor is checked again on the whole.
+    if (c.collapses > 0 && coarse.min_angle(0) >= floor[0] && coarse.min_angle(1) >= floor[1]) {
+      best.result.mesh = coarse.mesh();
+      best.result.coarsened = c.collapses;
+      best.result.flips += c.flips;
+      best.result.moves += c.moves;
+    }
   }
   return best.result;
 }

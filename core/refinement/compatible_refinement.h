@@ -33,6 +33,10 @@ struct CompatibleRefinementOptions {
   /// times while it raises the result and the Steiner budget allows; never under keep_boundary.
   /// Default 1.
   int subdivisions = 1;
+  /// Finally remove the Steiner points that the result does without
+  /// (coarsen_compatible_mesh(): each mesh keeps min(its target, its smallest angle) and
+  /// max_edge). Default true.
+  bool coarsen = true;
   /// Optional progress callback, fraction in [0, 1].
   std::function<void(double)> progress;
 };
@@ -53,7 +57,8 @@ struct CompatibleRefinementResult {
   int splits = 0;             ///< edge midpoints inserted (interior and boundary)
   int boundary_splits = 0;    ///< of which on boundary edges
   int insertions = 0;         ///< interior points inserted in a triangle (centroids)
-  int collapses = 0;          ///< Steiner vertices removed by edge contraction
+  int collapses = 0;          ///< Steiner vertices removed by edge contraction during the rounds
+  int coarsened = 0;          ///< Steiner vertices removed by the final coarsening
   int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
   int polishes = 0;           ///< joint moves of all free vertices (polish_angles()) kept
   int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)

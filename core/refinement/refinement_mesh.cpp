@@ -579,35 +579,54 @@ bool RefinementMesh::polish_interior(int side, double goal_deg) {
   return replace_if_better(side, std::move(moved));
 }
 
-int RefinementMesh::try_collapse(int v, int u) { return collapse(v, u, nullptr); }
+int RefinementMesh::try_collapse(int v, int u) { return collapse(v, u, nullptr, nullptr); }
 
 int RefinementMesh::collapse_short(int v, int u, const std::function<bool(int, int)>& edge_ok) {
-  return collapse(v, u, &edge_ok);
+  return collapse(v, u, &edge_ok, nullptr);
 }
 
-int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* edge_ok) {
-  if (v < num_input_ || on_boundary_[v] || u == v) return -1;
+int RefinementMesh::try_collapse_keeping(int v, int u, const std::array<double, 2>& floor,
+                                         double max_edge) {
+  if (!(max_edge > 0.0)) return collapse(v, u, nullptr, &floor);
+  const std::function<bool(int, int)> short_enough = [&](int a, int b) {
+    return (pos_[0][a] - pos_[0][b]).norm() <= max_edge &&
+           (pos_[1][a] - pos_[1][b]).norm() <= max_edge;
+  };
+  return collapse(v, u, &short_enough, &floor);
+}
+
+int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* edge_ok,
+                             const std::array<double, 2>* floor) {
+  if (v < num_input_ || u == v) return -1;
+  // A boundary Steiner point goes only along its boundary (onto a boundary neighbour, with the
+  // floor rule): it lies on the straight input edge between its two boundary neighbours, so the
+  // boundary keeps its shape.
+  const bool boundary = on_boundary_[v] != 0;
+  if (boundary && !floor) return -1;
   const auto [t1, t2] = edge_triangles(v, u);
-  if (t1 < 0 || t2 < 0) return -1;
+  if (boundary ? (t1 >= 0) == (t2 >= 0) : (t1 < 0 || t2 < 0)) return -1;
   const auto third = [&](int t) {
     for (const int w : tris_[t])
       if (w != u && w != v) return w;
     return -1;
   };
-  // Link condition: the only common neighbours are the two vertices across the edge.
+  // Link condition: the only common neighbours are the vertices across the edge.
   const std::vector<int> nv = neighbours(v), nu = neighbours(u);
   std::vector<int> common;
   std::set_intersection(nv.begin(), nv.end(), nu.begin(), nu.end(), std::back_inserter(common));
-  if (common.size() != 2) return -1;
-  const int c = third(t1), d = third(t2);
-  if (!((common[0] == c && common[1] == d) || (common[0] == d && common[1] == c))) return -1;
+  std::vector<int> across;
+  for (const int t : {t1, t2})
+    if (t >= 0) across.push_back(third(t));
+  std::sort(across.begin(), across.end());
+  if (common != across) return -1;
 
   if (edge_ok) {
     for (const int w : nv)
       if (w != u && !(*edge_ok)(u, w)) return -1;
   }
   double before = 180.0, after = 180.0;
-  for (const auto& P : pos_) {
+  for (int side = 0; side < 2; ++side) {
+    const auto& P = pos_[side];
     for (const int w : {u, v})
       for (const int t : vertex_tris_[w]) {
         const auto& [a, b, e] = tris_[t];
@@ -615,6 +634,7 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
                            corner(P[e], P[a], P[b])});
       }
     // The triangles around u afterwards: u's own (but t1, t2) and v's with v replaced by u.
+    double after_side = 180.0;
     for (const int w : {u, v})
       for (const int t : vertex_tris_[w]) {
         if (t == t1 || t == t2) continue;
@@ -623,11 +643,13 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
           if (x == v) x = u;
         const auto& [a, b, e] = tri;
         if (w == v && !positive(P[a], P[b], P[e])) return -1;
-        after = std::min({after, corner(P[a], P[b], P[e]), corner(P[b], P[e], P[a]),
-                          corner(P[e], P[a], P[b])});
+        after_side = std::min({after_side, corner(P[a], P[b], P[e]), corner(P[b], P[e], P[a]),
+                               corner(P[e], P[a], P[b])});
       }
+    if (floor && !(after_side >= (*floor)[side])) return -1;
+    after = std::min(after, after_side);
   }
-  if (!edge_ok && !(after > before + kTie)) return -1;
+  if (!edge_ok && !floor && !(after > before + kTie)) return -1;
 
   const std::vector<int> around = vertex_tris_[v];
   for (const int t : around) {
@@ -638,7 +660,8 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
     replace_triangle(t, tri);
   }
   remove_triangle(std::max(t1, t2));
-  remove_triangle(std::min(t1, t2));
+  if (std::min(t1, t2) >= 0) remove_triangle(std::min(t1, t2));
+  if (boundary) boundary_.erase(std::find(boundary_.begin(), boundary_.end(), v));
   // The last vertex moves into slot v.
   const int last = num_vertices() - 1;
   int result = u;

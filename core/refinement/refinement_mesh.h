@@ -108,6 +108,14 @@ public:
   /// The last vertex then takes index v (so indices stay 0..n-1; input vertices keep theirs).
   /// @return the index of u after the removal, or -1 (mesh unchanged).
   int try_collapse(int v, int u);
+  /// Removes the Steiner vertex v by contracting edge v-u onto u in both meshes when the result
+  /// is valid (the link condition as in try_collapse(), every changed triangle positive) and every
+  /// changed triangle keeps all its angles at least floor[side] in mesh `side`. A boundary Steiner
+  /// point may go too, onto a boundary neighbour u (it lies on the straight input edge between
+  /// its boundary neighbours, so the boundary keeps its shape). With max_edge > 0, also every
+  /// new edge must be at most that long in both meshes. Coarsening once a target holds.
+  /// @return as try_collapse().
+  int try_collapse_keeping(int v, int u, const std::array<double, 2>& floor, double max_edge = 0.0);
   /// Isotropic remeshing (Botsch-Kobbelt 2004, applied to both meshes at once): contracts the
   /// edge v-u onto u like try_collapse() (same link condition, every changed triangle positive in
   /// both meshes) but instead of the angle condition requires edge_ok(u, w) for every neighbour
@@ -151,8 +159,10 @@ private:
   int add_vertex(const Vec2& s, const Vec2& t);
   bool smooth_side(int side, int v);
   int flip_from(std::vector<std::array<int, 2>> stack);
-  /// try_collapse() with edge_ok == nullptr, else collapse_short().
-  int collapse(int v, int u, const std::function<bool(int, int)>* edge_ok);
+  /// try_collapse() with edge_ok and floor nullptr, collapse_short() with edge_ok,
+  /// try_collapse_keeping() with floor.
+  int collapse(int v, int u, const std::function<bool(int, int)>* edge_ok,
+               const std::array<double, 2>* floor);
   /// Ideal triangle count at vertex v (see try_valence_flip()).
   int ideal_triangles(int v) const;
   /// The flip of interior edge a-b: triangles t1 = (a, b, c) and t2 = (b, a, d), when c-d is not

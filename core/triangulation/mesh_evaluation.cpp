@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/geometry/vec2.h"
@@ -60,6 +62,27 @@ double corner_limit(const Points2& V, const CompatibleMesh& mesh) {
   return limit;
 }
 
+// 95th percentile over the interior edges of max(area) / min(area) of the two triangles on it.
+double adjacent_area_ratio_p95(const Points2& V, const Triangles& F) {
+  std::map<std::pair<int, int>, int> first;  // undirected edge -> the first triangle seen on it
+  std::vector<double> ratios;
+  const auto area = [&](int f) {
+    return std::abs(orient2(at(V, F(f, 0)), at(V, F(f, 1)), at(V, F(f, 2))));
+  };
+  for (int f = 0; f < static_cast<int>(F.rows()); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      const auto [it, fresh] = first.emplace(std::minmax(a, b), f);
+      if (fresh) continue;
+      const double x = area(f), y = area(it->second);
+      const double lo = std::min(x, y), hi = std::max(x, y);
+      if (lo > 0.0) ratios.push_back(hi / lo);
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  return percentile(ratios, 95);
+}
+
 }  // namespace
 
 MeshEvaluation evaluate_mesh(const CompatibleMesh& mesh, const MeshEvaluationOptions& options) {
@@ -75,8 +98,10 @@ MeshEvaluation evaluate_mesh(const CompatibleMesh& mesh, const MeshEvaluationOpt
   e.steiner_points = q.steiner_points;
   e.triangles = q.triangles;
   for (const int v : mesh.boundary) e.boundary_steiner_points += v >= mesh.num_input_vertices;
-  e.source = {q.source, corner_limit(mesh.source, mesh)};
-  e.target = {q.target, corner_limit(mesh.target, mesh)};
+  e.source = {q.source, corner_limit(mesh.source, mesh),
+              adjacent_area_ratio_p95(mesh.source, mesh.triangles)};
+  e.target = {q.target, corner_limit(mesh.target, mesh),
+              adjacent_area_ratio_p95(mesh.target, mesh.triangles)};
 
   const Triangles& F = mesh.triangles;
   const auto area = [&](const Points2& V, Eigen::Index f) {

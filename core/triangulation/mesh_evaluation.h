@@ -19,9 +19,14 @@ struct Distribution {
 
 /// Per-mesh figures of a MeshEvaluation.
 struct MeshSideEvaluation {
-  AngleStats angles;          ///< min/mean angle, % of angles <= 10, 15, 20 degrees (Table 3.2)
+  AngleStats angles;          ///< min/mean angle, % of angles <= 10, 15, 20 degrees (Table 3.2),
+                              ///< degenerate triangles
   double corner_limit = 0.0;  ///< smallest interior boundary corner angle, degrees: no
                               ///< triangulation keeping the boundary has a larger minimum angle
+  /// Size grading: over the interior edges, the 95th percentile (nearest rank) of the larger
+  /// over the smaller area of the two triangles on the edge (1 for a uniform mesh; 0 without
+  /// interior edges).
+  double adjacent_area_ratio_p95 = 0.0;
 };
 
 /// Quality metrics of a compatible mesh pair (thesis 3.6.2): what ct-eval reports.

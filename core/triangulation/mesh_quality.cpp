@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/degenerate_triangles.h"
 
 namespace morphkit {
 namespace {
@@ -63,6 +64,7 @@ AngleStats angle_stats(const Points2& V, const Triangles& F) {
   s.pct_le_10 = 100.0 * static_cast<double>(le10) / count;
   s.pct_le_15 = 100.0 * static_cast<double>(le15) / count;
   s.pct_le_20 = 100.0 * static_cast<double>(le20) / count;
+  s.degenerate_triangles = static_cast<int>(degenerate_triangles(V, F).size());
   return s;
 }
 

@@ -11,6 +11,9 @@ struct AngleStats {
   double pct_le_10 = 0.0;   ///< % of the 3 #F angles at or below 10 degrees
   double pct_le_15 = 0.0;   ///< % at or below 15 degrees
   double pct_le_20 = 0.0;   ///< % at or below 20 degrees
+  /// Triangles positive only in exact arithmetic (degenerate_triangles()): they may flip in any
+  /// program that computes in doubles.
+  int degenerate_triangles = 0;
 };
 
 /// Quality metrics of a compatible mesh pair.

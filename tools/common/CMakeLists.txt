@@ -8,6 +8,7 @@ add_library(morphkit_tools_common STATIC
   require_valid_mesh.cpp
   run_tool.cpp
   verbosity_flag.cpp
+  warn_degenerate_triangles.cpp
 )
 add_library(morphkit::tools_common ALIAS morphkit_tools_common)
 target_include_directories(morphkit_tools_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,10 @@ void Log::info(const std::string& message) const {
   if (verbosity_ >= 1) *err_ << tool_ << ": " << message << '\n' << std::flush;
 }
 
+void Log::warn(const std::string& message) const {
+  *err_ << tool_ << ": warning: " << message << '\n' << std::flush;
+}
+
 void Log::detail(const std::string& message) const {
   if (verbosity_ >= 2) *err_ << tool_ << ": " << message << '\n' << std::flush;
 }

@@ -19,6 +19,8 @@ public:
 
   void info(const std::string& message) const;    ///< shown with -v
   void detail(const std::string& message) const;  ///< shown with -vv
+  /// Always shown, as "<tool>: warning: <message>": a result that holds but needs attention.
+  void warn(const std::string& message) const;
 
   int verbosity() const { return verbosity_; }
   const std::string& tool() const { return tool_; }

@@ -11,6 +11,7 @@ void set_angles(Report& report, const std::string& mesh, const AngleStats& s) {
   report.set(mesh + ".pct_le_10", s.pct_le_10);
   report.set(mesh + ".pct_le_15", s.pct_le_15);
   report.set(mesh + ".pct_le_20", s.pct_le_20);
+  report.set(mesh + ".degenerate_triangles", s.degenerate_triangles);
 }
 
 }  // namespace

@@ -55,6 +55,9 @@ inline void add_args(CLI::App& app, Args& a) {
   app.add_flag("!--no-remesh", a.refine.remesh,
                "When the local operations miss the target, do not retry from a compatible "
                "isotropic remeshing");
+  app.add_flag("!--no-coarsen", a.refine.coarsen,
+               "Keep every Steiner point the refinement added (no final removal of those the "
+               "result does without)");
   app.add_option("--subdivisions", a.refine.subdivisions,
                  "When the target is missed, refine again from the best mesh subdivided "
                  "(every edge split at its midpoint), up to N times; 0 = never")

@@ -16,6 +16,7 @@
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/require_valid_mesh.h"
+#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/common/run_tool.h"
 #include "tools/ct-refine/args.h"
 
@@ -57,6 +58,7 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
   report.set("stats.boundary_splits", r.boundary_splits);
   report.set("stats.insertions", r.insertions);
   report.set("stats.collapses", r.collapses);
+  report.set("stats.coarsened", r.coarsened);
   report.set("stats.moves", r.moves);
   report.set("stats.remaps", r.remaps);
   report.set("stats.polishes", r.polishes);
@@ -90,6 +92,7 @@ int run(Args& a) {
   write_compatible_mesh_json(json, r.mesh, provenance);
   require_valid_mesh(r.mesh, json.str());
   const MeshQuality after = mesh_quality(r.mesh);
+  warn_degenerate_triangles(log, after);
   log.info("stopped: " + r.stop_reason + "; min angle " + degrees(after.source.min_angle) + " / " +
            degrees(after.target.min_angle) + " (targets " + degrees(r.target_angle[0]) + " / " +
            degrees(r.target_angle[1]) + "), " + std::to_string(after.steiner_points) +
@@ -97,7 +100,8 @@ int run(Args& a) {
   log.detail(std::to_string(r.flips) + " flips, " + std::to_string(r.splits) + " splits (" +
              std::to_string(r.boundary_splits) + " on the boundary), " +
              std::to_string(r.insertions) + " insertions, " + std::to_string(r.collapses) +
-             " collapses, " + std::to_string(r.moves) + " moves, " + std::to_string(r.remaps) +
+             " collapses, " + std::to_string(r.coarsened) + " removed by coarsening, " +
+             std::to_string(r.moves) + " moves, " + std::to_string(r.remaps) +
              " remaps, " + std::to_string(r.polishes) + " polishes, " +
              std::to_string(r.iterations) + " rounds, " + std::to_string(seconds.count()) + " s");
 

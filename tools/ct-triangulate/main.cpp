@@ -21,6 +21,7 @@
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/require_valid_mesh.h"
+#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/common/run_tool.h"
 #include "tools/ct-triangulate/args.h"
 
@@ -116,6 +117,7 @@ int run(const Args& a) {
   write_compatible_mesh_json(json, mesh, provenance);
   if (a.check) require_valid_mesh(mesh, json.str());
   const Report report = make_report(a, c, mesh, stats, seconds.count());
+  warn_degenerate_triangles(log, mesh_quality(mesh));
   log.info("valid mesh: " + std::to_string(mesh.source.rows()) + " vertices, " +
            std::to_string(mesh.triangles.rows()) + " triangles");
   log.detail("splits: " + std::to_string(stats.common_diagonal_splits) + " by diagonals, " +

@@ -6,6 +6,7 @@
 #include "core/refinement/refinement_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -394,3 +395,56 @@ TEST_CASE("refinement_mesh: relaxation alone stays valid and moves no input boun
 }
 
 }  // namespace
+
+// The floor rule: each accepted contraction keeps every angle of both meshes at its floor, the
+// mesh valid and the input vertices in place; a boundary Steiner point goes only along its edge
+// (so the boundary keeps its shape) and only onto a boundary neighbour.
+TEST_CASE("refinement_mesh: floor collapses keep the floors, the boundary and the input vertices") {
+  int interior = 0, boundary = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    add_midpoints(m);  // boundary and interior Steiner points
+    for (int step = 0; step < 4; ++step)
+      m.insert_in_triangle((7 * step) % m.num_triangles(), {0.5, 0.3, 0.2});
+    const CompatibleMesh start = m.mesh();
+    for (int v = m.num_vertices() - 1; v >= start.num_input_vertices; --v) {
+      if (v >= m.num_vertices()) continue;
+      const std::array<double, 2> floor{0.5 * m.min_angle(0), 0.5 * m.min_angle(1)};
+      const bool on_boundary = m.is_boundary_vertex(v);
+      for (const int u : m.neighbours(v)) {
+        const bool along = on_boundary && m.is_boundary_vertex(u) &&
+                           (m.edge_triangles(v, u)[0] < 0) != (m.edge_triangles(v, u)[1] < 0);
+        const int n = m.num_vertices();
+        const int w = m.try_collapse_keeping(v, u, floor);
+        if (w < 0) {
+          REQUIRE(m.num_vertices() == n);
+          continue;
+        }
+        INFO(c.name);
+        REQUIRE((!on_boundary || along));
+        (on_boundary ? boundary : interior) += 1;
+        require_valid(m, c.name);
+        REQUIRE(m.num_vertices() == n - 1);
+        REQUIRE(m.min_angle(0) >= floor[0]);
+        REQUIRE(m.min_angle(1) >= floor[1]);
+        break;
+      }
+    }
+    const CompatibleMesh end = m.mesh();
+    for (int v = 0; v < start.num_input_vertices; ++v) {
+      REQUIRE(end.source.row(v) == start.source.row(v));
+      REQUIRE(end.target.row(v) == start.target.row(v));
+    }
+  }
+  CHECK(interior > 0);
+  CHECK(boundary > 0);
+}
+
+TEST_CASE("refinement_mesh: a floor above every angle refuses every collapse") {
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    add_midpoints(m);
+    for (int v = c.mesh.num_input_vertices; v < m.num_vertices(); ++v)
+      for (const int u : m.neighbours(v)) REQUIRE(m.try_collapse_keeping(v, u, {61.0, 61.0}) == -1);
+  }
+}

@@ -61,3 +61,22 @@ TEST_CASE("mesh_evaluation: out-of-range options and indices throw InvalidInput"
 }
 
 }  // namespace
+
+TEST_CASE("mesh_evaluation: size grading is the 95th percentile of adjacent area ratios") {
+  REQUIRE(evaluate_mesh(square(3.0)).source.adjacent_area_ratio_p95 == 1.0);
+  // The unit square around an interior point (0.25, 0.5): triangle areas 0.25 (bottom), 0.375
+  // (right), 0.25 (top), 0.125 (left); ratios on the four interior edges 2, 1.5, 1.5, 2.
+  CompatibleMesh m;
+  m.source.resize(5, 2);
+  m.source << 0, 0, 1, 0, 1, 1, 0, 1, 0.25, 0.5;
+  m.target = m.source;
+  m.target(4, 0) = 0.5;  // the target's point in the middle: every ratio 1
+  m.triangles.resize(4, 3);
+  m.triangles << 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4;
+  m.boundary = {0, 1, 2, 3};
+  m.num_input_vertices = 4;
+  const auto e = evaluate_mesh(m);
+  REQUIRE(e.source.adjacent_area_ratio_p95 == Approx(2.0));
+  REQUIRE(e.target.adjacent_area_ratio_p95 == Approx(1.0));
+  REQUIRE(e.source.angles.degenerate_triangles == 0);
+}
