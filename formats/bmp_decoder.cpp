@@ -34,8 +34,13 @@ DecodedImage decode_bmp(const std::string& b, const std::string& name, ImageMode
   const bool core = header == 12;  // OS/2 BITMAPCOREHEADER: 16-bit sizes, 3-byte colour table
   if (!core && header < 40) fail("unknown header size " + std::to_string(header));
   if (b.size() < 14 + static_cast<std::size_t>(core ? 12 : 40)) fail("file too short");
-  const long long width = core ? le(b, 18, 2) : static_cast<std::int32_t>(le(b, 18, 4));
-  const long long signed_height = core ? le(b, 20, 2) : static_cast<std::int32_t>(le(b, 22, 4));
+  // Signed 32-bit in a BITMAPINFOHEADER; each branch made long long, or the ternary's common
+  // type (uint32_t) would turn a top-down bitmap's negative height into 4 billion rows.
+  const long long width = core ? static_cast<long long>(le(b, 18, 2))
+                               : static_cast<long long>(static_cast<std::int32_t>(le(b, 18, 4)));
+  const long long signed_height =
+      core ? static_cast<long long>(le(b, 20, 2))
+           : static_cast<long long>(static_cast<std::int32_t>(le(b, 22, 4)));
   const unsigned bpp = le(b, core ? 24 : 28, 2);
   const std::uint32_t compression = core ? 0 : le(b, 30, 4);
   const long long height = std::llabs(signed_height);
