@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/video_writer.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -71,10 +72,18 @@ void write_with_ffmpeg(const std::string& path, const std::vector<RgbaImage>& fr
   std::snprintf(fps_text, sizeof fps_text, "%.6g", fps);
   const std::string command =
       quoted(ffmpeg) + " -nostdin -v error -y -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) +
-      "x" + std::to_string(h) + " -r " + fps_text + " -i - -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 " +
-      codec + " " + quoted(temp.string());
+      "x" + std::to_string(h) + " -r " + fps_text + " -i - -vf " +
+      quoted("pad=ceil(iw/2)*2:ceil(ih/2)*2") + " " + codec + " " + quoted(temp.string());
+  // ffmpeg may exit before reading every frame (e.g. without the encoder): the writes must then
+  // fail (EPIPE) and be reported, not kill the process with SIGPIPE.
+  struct sigaction ignore_pipe {}, previous {};
+  ignore_pipe.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore_pipe, &previous);
   FILE* pipe = ::popen(command.c_str(), "w");
-  if (!pipe) throw OutputError(path, "cannot start ffmpeg");
+  if (!pipe) {
+    ::sigaction(SIGPIPE, &previous, nullptr);
+    throw OutputError(path, "cannot start ffmpeg");
+  }
   std::string rgb(3 * static_cast<std::size_t>(w) * h, '\0');
   bool ok = true;
   for (const RgbaImage& f : frames) {
@@ -90,6 +99,7 @@ void write_with_ffmpeg(const std::string& path, const std::vector<RgbaImage>& fr
     }
   }
   const int status = ::pclose(pipe);
+  ::sigaction(SIGPIPE, &previous, nullptr);
   std::error_code ec;
   if (!ok || status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     fs::remove(temp, ec);
