@@ -26,9 +26,10 @@ function(morphkit_test_executable name)
 endfunction()
 
 morphkit_test_executable(core_tests DIRS core LIBS morphkit::core)
-# The image decoder tests write their PNG and JPEG files with libpng and libjpeg-turbo.
+# The image decoder tests write their PNG and JPEG files with libpng and libjpeg-turbo; the
+# encode_bgr_png() tests hand it OpenCV matrices.
 morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core
-  morphkit_image_codecs)
+  morphkit_image_codecs morphkit_opencv)
 morphkit_test_executable(tools_tests DIRS tools LIBS morphkit_tools_common morphkit::formats morphkit::core)
 
 # The tools the CLI and workflow tests run (as ${cli_bin}/<tool>): the built ones in <build>/bin,
