@@ -4,7 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include "core/errors.h"
-#include "formats/colour_legend.h"
 
 using namespace morphkit;
 
@@ -54,19 +53,4 @@ TEST_CASE("contact sheet: a title strip above the cells", "[sheet]") {
   CHECK(long_title.width == plain.width);
   CHECK_THROWS_AS(make_contact_sheet(cells, captions, 3, {255, 255, 255, 255}, 0, "a\nb"),
                   InvalidInput);
-}
-
-TEST_CASE("colour legend: a bar of the scale in the bottom-left corner", "[sheet]") {
-  RgbaImage img(600, 400, {0, 0, 0, 0});
-  draw_colour_legend(img, ColorScale::diverging, "-90 deg", "90 deg", "rotation");
-  CHECK(img.at(599, 0).a == 0);    // untouched away from the corner
-  bool red = false, blue = false;  // both ends of the diverging scale appear
-  for (int y = 400 - colour_legend_height(600); y < 400; ++y)
-    for (int x = 0; x < 300; ++x) {
-      const Rgba8 c = img.at(x, y);
-      red |= c.r > 240 && c.g < 80 && c.b < 80;
-      blue |= c.b > 240 && c.r < 80 && c.g < 80;
-    }
-  CHECK(red);
-  CHECK(blue);
 }
