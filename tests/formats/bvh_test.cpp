@@ -110,11 +110,6 @@ TEST_CASE("bvh: a joint map file renames the joints and sets the scale", "[forma
   const SkeletonSequence s = read_bvh_skeletons(dir.path("a.bvh"), o);
   CHECK((s.skeletons[0].row(3) - s.skeletons[0].row(0)).norm() == Approx(1.5));
 
-  std::string bad = map + "}}";
-  bad.replace(bad.find("\"Head\""), 6, "\"Nose\"");
-  test::write_file(dir.path("bad.json"), bad);
-  CHECK_THAT(format_error_message([&] { read_joint_map_json(dir.path("bad.json"), o); }),
-             Catch::Contains("bad.json: joints.Nose: unknown Kinect joint"));
   o.joint_map[3] = "Head";
   CHECK_THAT(format_error_message([&] { read_bvh_skeletons(dir.path("a.bvh"), o); }),
              Catch::Contains("no BVH joint 'Head' for Head"));

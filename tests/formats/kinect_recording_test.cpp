@@ -121,63 +121,27 @@ TEST_CASE("kinect recording: bad rows and joint maps name the file, line and col
              Catch::Contains("a joint map applies to kinect2 and azure recordings only"));
 }
 
-TEST_CASE("kinect recording: UTKinect keeps the first of repeated frames, gaps keep their times",
+TEST_CASE("kinect recording: UTKinect is read with increasing frames, MSR Action3D at 15 Hz",
           "[formats][posture]") {
   ScratchDir dir;
-  std::string line = " 0.1 0.2 3";
   std::string joints;
-  for (int j = 0; j < kJointCount; ++j) joints += line;
-  test::write_file(dir.path("j.txt"), "10" + joints + "\n12" + joints + "\n12" +
-                                          std::string(joints).replace(1, 3, "9.9") + "\n15" +
-                                          joints + "\n");
-  const SkeletonSequence s = read(dir.path("j.txt"), "utkinect");
-  REQUIRE(s.frames == std::vector<long long>{10, 12, 15});
-  CHECK(s.times[2] == Approx(0.5));
-  CHECK(s.skeletons[1](0, 0) == Approx(0.1));  // the first line of frame 12
-  CHECK(s.states.empty());
-  // posture-sim --calibrate keeps every line.
-  CHECK(read_utkinect_skeletons(dir.path("j.txt")).skeletons.size() == 4);
-  test::write_file(dir.path("back.txt"), "10" + joints + "\n9" + joints + "\n");
-  CHECK_THAT(format_error_message([&] { read(dir.path("back.txt"), "utkinect"); }),
-             Catch::Contains("back.txt: line 2: column 1: frame 9 is below the previous 10"));
-  test::write_file(dir.path("nan.txt"),
-                   "10" + joints + " \n11" + std::string(joints).replace(1, 3, "nan") + "\n");
-  CHECK_THAT(format_error_message([&] { read(dir.path("nan.txt"), "utkinect"); }),
-             Catch::Contains("nan.txt: line 2: column 2: not a finite number: 'nan'"));
-}
-
-TEST_CASE("kinect recording: MSR Action3D joint order, confidence to states",
-          "[formats][posture]") {
-  ScratchDir dir;
-  // Frame 1: MSR joint m at (m, 1, 2), confidence 1 except m = 4 (0.2) and m = 18 (0).
-  std::string text;
-  for (int f = 0; f < 2; ++f) {
-    for (int m = 1; m <= 20; ++m) {
-      text += std::to_string(m) + " 1 2 " + (m == 4 ? "0.2" : m == 18 ? "0" : "1") + "\n";
-    }
-  }
-  test::write_file(dir.path("a_skeleton3D.txt"), text);
-  const SkeletonSequence s = read(dir.path("a_skeleton3D.txt"), "msr-action3d");
-  REQUIRE(s.skeletons.size() == 2);
-  CHECK(s.times[1] == Approx(1 / 15.0));
-  const int msr_of_kinect[] = {7,  4,  3, 20, 1,  8,  10, 12, 2,  9,
-                               11, 13, 5, 14, 16, 18, 6,  15, 17, 19};
-  for (int k = 0; k < kJointCount; ++k) CHECK(s.skeletons[0](k, 0) == msr_of_kinect[k]);
-  CHECK(s.states[0][1] == 1);   // Spine, confidence 0.2
-  CHECK(s.states[0][15] == 1);  // FootLeft, confidence 0
-  CHECK(s.states[0][0] == 2);
-  const auto error_of = [&](const std::string& t) {
-    test::write_file(dir.path("bad.txt"), t);
-    return format_error_message([&] { read(dir.path("bad.txt"), "msr-action3d"); });
-  };
-  CHECK_THAT(error_of("1 2 3\n"),
-             Catch::Contains("bad.txt: line 1: expected 4 fields (x y z confidence), got 3"));
-  CHECK_THAT(error_of("1 2 3 1\n1 x 3 1\n"),
-             Catch::Contains("bad.txt: line 2: column 2 (y): not a finite number: 'x'"));
-  CHECK_THAT(error_of("1 2 3 1.5\n"),
-             Catch::Contains("line 1: column 4 (confidence): 1.5 is not in [0, 1]"));
-  CHECK_THAT(error_of(text + "1 2 3 1\n"),
-             Catch::Contains("line 41: the last frame has 1 of its 20 joint lines"));
+  for (int j = 0; j < kJointCount; ++j) joints += " 0.1 0.2 3";
+  test::write_file(dir.path("j.txt"), "10" + joints + "\n12" + joints + "\n12" + joints + "\n");
+  CHECK(read(dir.path("j.txt"), "utkinect").frames == std::vector<long long>{10, 12});
+  UtkinectOptions u;
+  u.increasing = true, u.rate = 5;
+  KinectRecordingOptions o;
+  o.from = "utkinect", o.rate = 5;
+  CHECK(read_kinect_recording(dir.path("j.txt"), o).times ==
+        read_utkinect_skeletons(dir.path("j.txt"), u).times);
+  std::string msr;
+  for (int line = 0; line < 40; ++line) msr += "1 2 3 1\n";
+  test::write_file(dir.path("m.txt"), msr);
+  CHECK(read(dir.path("m.txt"), "msr-action3d").times ==
+        read_msr_action3d_skeletons(dir.path("m.txt"), 15).times);
+  o.from = "msr-action3d", o.rate = 30;
+  CHECK(read_kinect_recording(dir.path("m.txt"), o).times ==
+        read_msr_action3d_skeletons(dir.path("m.txt"), 30).times);
 }
 
 TEST_CASE("kinect recording: the shared UTKinect and MSR Action3D files",

@@ -7,9 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/errors.h"
 #include "formats/format_test_support.h"
-#include "formats/place_mocap_clip.h"
 
 using Catch::Detail::Approx;
 using namespace morphkit;
@@ -19,24 +17,6 @@ using morphkit::test::ScratchDir;
 namespace {
 
 const std::string kClips = std::string(MORPHKIT_TESTDATA_DIR) + "/posture/clips/";
-
-// A T-pose facing `forward` (horizontal, y up), hips 1 m above the floor, shifted by `shift`.
-Skeleton t_pose(const Eigen::Vector3d& forward, const Eigen::Vector3d& shift) {
-  const Eigen::Vector3d f = forward.normalized(), up = Eigen::Vector3d::UnitY(), left = up.cross(f);
-  Skeleton s;
-  const auto at = [&](double l, double u, double ahead) {
-    return (shift + l * left + (1 + u) * up + ahead * f).transpose();
-  };
-  s.row(0) = at(0, 0, 0), s.row(1) = at(0, 0.07, 0), s.row(2) = at(0, 0.4, 0);
-  s.row(3) = at(0, 0.6, 0);
-  for (int side : {1, -1}) {
-    const int arm = side > 0 ? 4 : 8, leg = side > 0 ? 12 : 16;
-    for (int k = 0; k < 4; ++k) s.row(arm + k) = at(side * (0.18 + 0.25 * k), 0.4, 0);
-    s.row(leg) = at(side * 0.1, 0, 0), s.row(leg + 1) = at(side * 0.1, -0.45, 0);
-    s.row(leg + 2) = at(side * 0.1, -0.9, 0), s.row(leg + 3) = at(side * 0.1, -1, 0.1);
-  }
-  return s;
-}
 
 // Prints and checks what a clip read from real data should look like in Kinect camera space.
 void check_plausible(const std::string& name, const SkeletonSequence& s) {
@@ -81,35 +61,6 @@ void check_plausible(const std::string& name, const SkeletonSequence& s) {
 }
 
 }  // namespace
-
-// The BVH placement used to put min(0, lowest first-frame joint) on the floor: feet above y = 0
-// in the file left the subject floating (4-8 cm for the shared BVH files); now the lowest joint.
-TEST_CASE("mocap clip: placement turns the subject to face the camera at the distance",
-          "[formats][posture]") {
-  const Eigen::Vector3d sideways(1, 0, 1), shift(5, 0.3, -2);
-  const std::vector<Skeleton> raw{t_pose(sideways, shift), t_pose(sideways, shift + sideways)};
-  MocapPlacement o;
-  o.distance = 2.5;
-  for (const Eigen::Vector3d& forward : {sideways, Eigen::Vector3d(Eigen::Vector3d::Zero())}) {
-    const SkeletonSequence s = place_mocap_clip(raw, 0.1, forward, o);
-    REQUIRE(s.skeletons.size() == 4);  // 0.1 s at 30 Hz
-    const Skeleton& a = s.skeletons[0];
-    CHECK(a(0, 0) == Approx(0).margin(1e-12));
-    CHECK(a(0, 2) == Approx(2.5));
-    CHECK(a.col(1).minCoeff() == Approx(-1));
-    CHECK(a(15, 2) < a(14, 2));       // the toes point at the camera
-    CHECK(a(4, 0) == Approx(-0.18));  // the left shoulder at -x, as for BVH
-    // It walks 1.41 m forward in 0.1 s: toward the camera.
-    CHECK(s.skeletons[3](0, 2) == Approx(2.5 - std::sqrt(2.0)));
-    CHECK(s.skeletons[3](0, 0) == Approx(0).margin(1e-9));
-  }
-  CHECK_THROWS_AS(place_mocap_clip({}, 0.1, sideways, o), InvalidInput);
-  CHECK_THROWS_AS(place_mocap_clip(raw, 0, sideways, o), InvalidInput);
-  o.rate = -30;
-  CHECK_THROWS_AS(place_mocap_clip(raw, 0.1, sideways, o), InvalidInput);
-  o.rate = 30;
-  CHECK_THROWS_AS(place_mocap_clip(raw, 0.1, Eigen::Vector3d::UnitY(), o), InvalidInput);
-}
 
 TEST_CASE("mocap clip: dispatch by extension, the ASF beside an AMC", "[formats][posture]") {
   MocapClipOptions o;

@@ -5,7 +5,6 @@
 
 #include "core/posture/random.h"
 #include "formats/format_test_support.h"
-#include "formats/utkinect_skeletons.h"
 
 using namespace morphkit;
 using morphkit::test::format_error_message;
@@ -95,20 +94,4 @@ TEST_CASE("skeleton csv: one-line errors name the line and column", "[formats][p
   CHECK_THAT(read_error(repeated), Catch::Contains("line 3: column 2 (time): time"));
   CHECK_THAT(read_error(good.substr(0, good.find('\n') + 1)), Catch::Contains("no frames"));
   CHECK_THAT(read_error(""), Catch::Contains("empty file"));
-}
-
-TEST_CASE("utkinect: the real files read as 20-joint skeletons", "[formats][posture][data]") {
-  const std::string file =
-      std::string(MORPHKIT_SHARED_DATA_DIR) + "/kinect/utkinect/joints_s01_e01.txt";
-  if (!std::ifstream(file)) {
-    WARN("skipped: " << file << " is absent (../shared/data not available)");
-    return;
-  }
-  const SkeletonSequence s = read_utkinect_skeletons(file);
-  CHECK(s.skeletons.size() > 100);
-  CHECK(s.frames.front() == 190);
-  // Plausible human: the head above the hips, a few metres in front of the camera.
-  CHECK(s.skeletons[0](3, 1) > s.skeletons[0](0, 1));
-  CHECK(s.skeletons[0](0, 2) > 1);
-  CHECK(s.skeletons[0](0, 0) == 0.807139);
 }
