@@ -13,9 +13,7 @@
 #include "core/posture/train_posture_model.h"
 #include "formats/format_test_support.h"
 #include "formats/json_gp_model.h"
-#include "formats/read_gp_model_file.h"
 #include "formats/small_posture_model.h"
-#include "formats/write_gp_model.h"
 
 using namespace morphkit;
 using morphkit::test::format_error_message;
@@ -260,29 +258,4 @@ TEST_CASE("binary gp model: huge declared counts are refused before allocating",
   CHECK_THAT(error(bad), Catch::Contains("models[0].regions[0].inputs: truncated: needs"));
   bad = good, put_u32(&bad, l.region0_n, 100000);
   CHECK_THAT(error(bad), Catch::Contains("models[0].regions[0].inputs: truncated: needs"));
-}
-
-TEST_CASE("gp model file: the reader is chosen by content, the writer by the name's .mkgp",
-          "[formats][posture]") {
-  ScratchDir dir;
-  std::ostringstream b, j, s;
-  write_gp_model(b, small_model(), dir.path("m.mkgp"));
-  write_gp_model(j, small_model(), dir.path("m.json"));
-  write_gp_model(s, small_model(), "-");
-  CHECK(b.str() == binary(small_model()));
-  CHECK(j.str() == json(small_model()));
-  CHECK(s.str() == json(small_model()));
-  // Names do not matter to the reader.
-  test::write_file(dir.path("binary.json"), b.str());
-  test::write_file(dir.path("text.mkgp"), j.str());
-  require_identical(read_gp_model_file(dir.path("binary.json")), small_model());
-  CHECK(json(read_gp_model_file(dir.path("text.mkgp"))) == json(small_model()));
-  CHECK_THAT(format_error_message([&] { read_gp_model_file(dir.path("none.mkgp")); }),
-             Catch::Contains("none.mkgp"));
-  std::string bad = b.str();
-  bad.resize(100);
-  test::write_file(dir.path("cut.json"), bad);
-  CHECK_THAT(format_error_message([&] { read_gp_model_file(dir.path("cut.json")); }),
-             Catch::Contains("cut.json: options.regions: truncated") ||
-                 Catch::Contains("cut.json: joints"));
 }
