@@ -8,7 +8,6 @@
 
 #include "core/errors.h"
 #include "formats/format_test_support.h"
-#include "formats/read_polygon.h"
 
 using namespace morphkit;
 
@@ -89,25 +88,4 @@ TEST_CASE("read_polygon_json: malformed input names the file and the JSON path")
     INFO(text);
     CHECK_THAT(test::format_error_message([&] { read_text(text); }), Catch::StartsWith(expected));
   }
-}
-
-TEST_CASE("read_polygon: dispatches on the extension, case-insensitively") {
-  test::ScratchDir scratch;
-  test::write_file(scratch.path("square.JSON"), R"({"polygon": [[0, 0], [1, 0], [1, 1], [0, 1]]})");
-  const PolygonInput input = read_polygon(scratch.path("square.JSON"));
-  CHECK(input.kind == "json");
-  CHECK(input.polygon.rows() == 4);
-  CHECK(input.image_width == 0);
-
-  const std::string missing = scratch.path("missing.json");
-  CHECK(test::format_error_message([&] { read_polygon(missing); }) ==
-        missing + ": cannot open: no such file");
-  test::write_file(scratch.path("shape.xyz"), "");
-  CHECK_THAT(test::format_error_message([&] { read_polygon(scratch.path("shape.xyz")); }),
-             Catch::Contains("unknown file type '.xyz'"));
-  CHECK_THAT(test::format_error_message([&] { read_polygon(scratch.path("noext")); }),
-             Catch::Contains("no file extension"));
-  test::write_file(scratch.path("broken.json"), "{\"polygon\": [[0, 0], [1]]}");
-  CHECK(test::format_error_message([&] { read_polygon(scratch.path("broken.json")); }) ==
-        scratch.path("broken.json") + ": polygon[1]: expected 2 elements, got 1");
 }

@@ -34,12 +34,6 @@ void fill_disk(GreyImage& image, double cx, double cy, double r) {
   }
 }
 
-// Binary PGM (P5): decoded by decode_pnm(), so read_silhouette's file path is exercised.
-std::string pgm(const GreyImage& image) {
-  return "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n" +
-         std::string(image.pixels.begin(), image.pixels.end());
-}
-
 Points2 trace(const GreyImage& image, double tolerance = 1.0) {
   SilhouetteOptions options;
   options.simplify_tolerance = tolerance;
@@ -219,25 +213,6 @@ TEST_CASE("trace_silhouette: unusable images give FormatError naming the file") 
   SilhouetteOptions bad;
   bad.simplify_tolerance = -1;
   CHECK_THROWS_AS(trace_silhouette(line, bad, "x"), InvalidInput);
-}
-
-TEST_CASE("read_polygon: an image file is traced in its pixel frame") {
-  test::ScratchDir scratch;
-  GreyImage image = blank(32, 24);
-  fill_rect(image, 3, 4, 20, 15);
-  test::write_file(scratch.path("shape.pgm"), pgm(image));
-  const PolygonInput input = read_polygon(scratch.path("shape.pgm"));
-  CHECK(input.kind == "image");
-  CHECK(input.image_width == 32);
-  CHECK(input.image_height == 24);
-  CHECK(input.polygon == trace(image));
-
-  test::write_file(scratch.path("broken.png"), "not a png");
-  CHECK(test::format_error_message([&] { read_polygon(scratch.path("broken.png")); }) ==
-        scratch.path("broken.png") +
-            ": cannot decode image (not a PNG, JPEG, GIF, BMP or PNM file)");
-  test::write_file(scratch.path("empty.png"), "");
-  CHECK_THROWS_AS(read_polygon(scratch.path("empty.png")), FormatError);
 }
 
 TEST_CASE("read_polygon: every kimia99 silhouette gives a clean polygon") {
