@@ -25,11 +25,7 @@ const PostureModel& small_model() { return test::small_posture_model(); }
 
 std::string json(const PostureModel& m) { return test::gp_model_json(m); }
 
-std::string binary(const PostureModel& m) {
-  std::ostringstream o;
-  write_gp_model_binary(o, m);
-  return o.str();
-}
+std::string binary(const PostureModel& m) { return test::gp_model_binary(m); }
 
 // Every stored number bit for bit (== on doubles, so -0 and 0 would pass: the writers never
 // store -0) and every count.

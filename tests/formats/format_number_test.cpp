@@ -47,8 +47,10 @@ TEST_CASE("format_number: random doubles read back exactly in at most 17 digits"
     double v = unit(rng) * 1000;
     if (i % 2) {
       const std::uint64_t bits = rng();
+      // Infinities and NaNs (all exponent bits set) are skipped before they become doubles: a
+      // signalling NaN would trip the floating-point traps of the Debug build.
+      if ((bits >> 52 & 0x7FF) == 0x7FF) continue;
       std::memcpy(&v, &bits, sizeof v);
-      if (!std::isfinite(v)) continue;
     }
     const std::string text = format_number(v);
     INFO(text);

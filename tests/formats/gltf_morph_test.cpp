@@ -214,13 +214,7 @@ TEST_CASE("write_gltf_morph: every accessor holds the morph, in JSON and binary 
 }
 
 TEST_CASE("write_gltf_morph: one frame, one triangle") {
-  MorphFrames m;
-  m.source.resize(3, 2);
-  m.source << 0, 0, 2, 0, 0, 1;
-  m.target = m.source;
-  m.triangles.resize(1, 3);
-  m.triangles << 0, 1, 2;
-  m.frames.push_back({0.0, m.source, {}});
+  const MorphFrames m = test::still_triangle(1);
   test::ScratchDir dir;
   write_gltf_morph(dir.path("one.glb"), m);
   const Gltf g = read_glb(dir.path("one.glb"));

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The seeded random morph of the morph-output tests (JSON frames, OBJ, glTF, rotation picture):
-/// 6 vertices fanned into 4 triangles, frames at t = 0, 0.1, 1/3, 1.
+/// Morphs for the morph-output tests (JSON frames, OBJ, glTF, rotation picture): a seeded random
+/// one, 6 vertices fanned into 4 triangles with frames at t = 0, 0.1, 1/3, 1, and a still one.
 #include <random>
 
 #include "formats/json_morph_frames.h"
@@ -29,6 +29,21 @@ inline MorphFrames random_morph(unsigned seed, bool optional_fields) {
     m.frames.push_back(f);
   }
   if (optional_fields) m.layers.depth = Eigen::VectorXd::LinSpaced(4, 0, 1);
+  return m;
+}
+
+/// The counter-clockwise triangle (0, 0), (1, 0), (0, 1), unmoved in `frames` frames at
+/// t = k / (frames - 1) (0 for one frame), without rotations.
+inline MorphFrames still_triangle(int frames) {
+  MorphFrames m;
+  m.source.resize(3, 2);
+  m.source << 0, 0, 1, 0, 0, 1;
+  m.target = m.source;
+  m.triangles.resize(1, 3);
+  m.triangles << 0, 1, 2;
+  for (int k = 0; k < frames; ++k) {
+    m.frames.push_back({frames > 1 ? k / (frames - 1.0) : 0.0, m.source, {}});
+  }
   return m;
 }
 

@@ -14,11 +14,7 @@ using test::format_error_message;
 
 namespace {
 
-std::string binary(const PostureModel& m) {
-  std::ostringstream o;
-  write_gp_model_binary(o, m);
-  return o.str();
-}
+std::string binary(const PostureModel& m) { return test::gp_model_binary(m); }
 
 }  // namespace
 

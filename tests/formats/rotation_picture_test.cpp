@@ -18,20 +18,10 @@ using Channels = std::vector<int>;
 const Channels kWhite{255, 255, 255};
 constexpr int kSize = 128;  // panel size: margin 8, the unit square drawn 112 pixels wide
 
-// One counter-clockwise triangle (0, 0), (1, 0), (0, 1), still in every frame; frame k of
-// `frames` rotates it by rotation(k) radians (no rotations when `rotations` is false).
-MorphFrames still_triangle(int frames, double (*rotation)(int), bool rotations = true) {
-  MorphFrames m;
-  m.source.resize(3, 2);
-  m.source << 0, 0, 1, 0, 0, 1;
-  m.target = m.source;
-  m.triangles.resize(1, 3);
-  m.triangles << 0, 1, 2;
-  for (int k = 0; k < frames; ++k) {
-    MorphFrame f{frames > 1 ? k / (frames - 1.0) : 0.0, m.source, {}};
-    if (rotations) f.rotations = Eigen::VectorXd::Constant(1, rotation(k));
-    m.frames.push_back(f);
-  }
+// test::still_triangle(frames), frame k rotating the triangle by rotation(k) radians.
+MorphFrames rotating_triangle(int frames, double (*rotation)(int)) {
+  MorphFrames m = test::still_triangle(frames);
+  for (int k = 0; k < frames; ++k) m.frames[k].rotations = Eigen::VectorXd::Constant(1, rotation(k));
   return m;
 }
 
@@ -66,7 +56,7 @@ TEST_CASE("write_rotation_picture: a PNG strip, bad options refused") {
 }
 
 TEST_CASE("write_rotation_picture: red counter-clockwise, blue clockwise, white for none") {
-  const MorphFrames m = still_triangle(5, minus_two_to_two);
+  const MorphFrames m = rotating_triangle(5, minus_two_to_two);
   const DecodedImage three = drawn(m, 3);  // frames 0, 2, 4
   REQUIRE((three.width == 3 * kSize && three.height == kSize + kSize / 10));
   CHECK(inside(three, 0) == Channels{38, 38, 255});   // -0.2, the largest |angle|: full blue
@@ -83,23 +73,23 @@ TEST_CASE("write_rotation_picture: red counter-clockwise, blue clockwise, white 
 }
 
 TEST_CASE("write_rotation_picture: more panels than frames shows each frame once") {
-  const DecodedImage image = drawn(still_triangle(2, minus_two_to_two), 8);
+  const DecodedImage image = drawn(rotating_triangle(2, minus_two_to_two), 8);
   CHECK(image.width == 2 * kSize);
   CHECK(inside(image, 0) == Channels{38, 38, 255});  // -0.2 and -0.1: the first is the largest
   CHECK(inside(image, 1) == Channels{147, 147, 255});
 }
 
 TEST_CASE("write_rotation_picture: inverted triangles are black, frames without rotations grey") {
-  MorphFrames m = still_triangle(2, minus_two_to_two);
+  MorphFrames m = rotating_triangle(2, minus_two_to_two);
   m.frames[1].vertices << 0, 0, 0, 1, 1, 0;  // the same triangle, clockwise
   const DecodedImage image = drawn(m, 2);
   CHECK(inside(image, 1) == Channels{0, 0, 0});
-  const DecodedImage grey = drawn(still_triangle(3, minus_two_to_two, false), 3);
+  const DecodedImage grey = drawn(test::still_triangle(3), 3);
   for (int p = 0; p < 3; ++p) CHECK(inside(grey, p) == Channels{228, 228, 228});
 }
 
 TEST_CASE("write_rotation_picture: y_down draws the shape upside down") {
-  const MorphFrames m = still_triangle(2, minus_two_to_two);
+  const MorphFrames m = rotating_triangle(2, minus_two_to_two);
   const DecodedImage up = drawn(m, 2), down = drawn(m, 2, true);
   // (30, 110) is inside the triangle drawn y up and outside it drawn y down; (30, 20) the reverse.
   CHECK(test::pixel(up, 30, 110) != kWhite);
@@ -110,7 +100,7 @@ TEST_CASE("write_rotation_picture: y_down draws the shape upside down") {
 
 TEST_CASE("write_rotation_picture: bad options and mismatched frames are refused") {
   test::ScratchDir dir;
-  const MorphFrames good = still_triangle(3, minus_two_to_two);
+  const MorphFrames good = rotating_triangle(3, minus_two_to_two);
   for (const auto& [panels, size] : {std::pair{1, 320}, std::pair{33, 320}, std::pair{5, 63},
                                      std::pair{5, 4097}}) {
     RotationPictureOptions o;

@@ -2,13 +2,14 @@
 #pragma once
 /// @file
 /// The small posture model of the model-format tests (JSON and binary): 3 local models of at
-/// most 6 samples per joint, trained once on a simulated 2 s turn, and its JSON text.
+/// most 6 samples per joint, trained once on a simulated 2 s turn, and its JSON and binary bytes.
 #include <sstream>
 #include <string>
 
 #include "core/posture/kinect_simulator.h"
 #include "core/posture/procedural_motion.h"
 #include "core/posture/train_posture_model.h"
+#include "formats/binary_gp_model.h"
 #include "formats/json_gp_model.h"
 
 namespace morphkit::test {
@@ -29,6 +30,12 @@ inline const PostureModel& small_posture_model() {
 inline std::string gp_model_json(const PostureModel& m) {
   std::ostringstream o;
   write_gp_model_json(o, m);
+  return o.str();
+}
+
+inline std::string gp_model_binary(const PostureModel& m) {
+  std::ostringstream o;
+  write_gp_model_binary(o, m);
   return o.str();
 }
 

@@ -19,11 +19,7 @@ std::string written(const PostureModel& m, const std::string& path) {
   return o.str();
 }
 
-std::string binary(const PostureModel& m) {
-  std::ostringstream o;
-  write_gp_model_binary(o, m);
-  return o.str();
-}
+std::string binary(const PostureModel& m) { return test::gp_model_binary(m); }
 
 }  // namespace
 
