@@ -30,6 +30,8 @@ void add_side(std::vector<std::pair<std::string, double>>& m, const std::string&
   m.emplace_back(name + ".pct_le_15", s.angles.pct_le_15);
   m.emplace_back(name + ".pct_le_20", s.angles.pct_le_20);
   m.emplace_back(name + ".corner_limit", s.corner_limit);
+  m.emplace_back(name + ".degenerate_triangles", s.angles.degenerate_triangles);
+  m.emplace_back(name + ".adjacent_area_ratio_p95", s.adjacent_area_ratio_p95);
 }
 
 void add_distribution(std::vector<std::pair<std::string, double>>& m, const std::string& name,
