@@ -16,7 +16,12 @@ struct CompatibleTriangulationOptions {
   /// O(n^3) dynamic programme; an addition to the thesis, which splits greedily by eq. 3.1 and so
   /// may need link paths where none are necessary). 0 runs the thesis's method alone.
   int optimal_max_vertices = 200;
-  /// Optional progress callback: fraction of input vertices already in finished leaves, in [0, 1].
+  /// Optional progress callback, called with the fraction of the work in finished leaves, in
+  /// (0, 1]: the whole pair has share 1, and each split divides its pair's share among the two
+  /// children in proportion to their vertex count minus 2 (a pair of n vertices is worth the n - 2
+  /// triangles it has without Steiner points). Strictly increasing: when a split is abandoned, the
+  /// retry reports only fractions above the largest already reported. Called with exactly 1 once,
+  /// by the last leaf, when the triangulation is complete (not at all if it fails first).
   std::function<void(double)> progress;
 };
 
@@ -29,6 +34,9 @@ struct CompatibleTriangulationStats {
   int overlay_leaves = 0;          ///< final pairs no split could reduce, solved by the overlay fallback
   int link_path_steiner = 0;       ///< Steiner points on link paths
   int interior_steiner = 0;        ///< Steiner points inside leaves, placed by mean value coordinates
+  /// Splits rolled back because a sub-polygon pair below them failed, with all they added (the
+  /// counts above are those of the splits and leaves kept).
+  int abandoned_splits = 0;
 };
 
 /// Compatible triangulation of two simple polygons with corresponding vertices (thesis ch. 3,

@@ -10,7 +10,9 @@
 #include <exception>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -28,6 +30,8 @@ using morphkit::CompatibleTriangulationOptions;
 using morphkit::CompatibleTriangulationStats;
 using morphkit::InvalidInput;
 using morphkit::Points2;
+using morphkit::test::corpus;
+using morphkit::test::corpus_case;
 using morphkit::test::CorpusCase;
 using morphkit::test::reversed;
 using morphkit::test::rotate_start;
@@ -100,10 +104,6 @@ std::string summary(const std::vector<std::string>& failures, std::size_t total)
   return s.str();
 }
 
-std::vector<CorpusCase> corpus() {
-  return morphkit::test::read_corpus(std::string(MORPHKIT_TESTDATA_DIR) + "/polygons/corpus.txt");
-}
-
 // The corpus transforms: each maps a pair to a pair with the same validity.
 struct Transform {
   const char* name;
@@ -128,6 +128,34 @@ std::vector<Transform> transforms(int n) {
 bool identical(const CompatibleMesh& a, const CompatibleMesh& b) {
   return a.source == b.source && a.target == b.target && a.triangles == b.triangles &&
          a.boundary == b.boundary && a.num_input_vertices == b.num_input_vertices;
+}
+
+// The fractions compatible_triangulation() reports for (P, Q).
+std::vector<double> progress_of(const Points2& P, const Points2& Q,
+                                CompatibleTriangulationOptions options = {},
+                                CompatibleTriangulationStats* stats = nullptr) {
+  std::vector<double> reported;
+  options.progress = [&](double f) { reported.push_back(f); };
+  try {
+    compatible_triangulation(P, Q, options, stats);
+  } catch (const morphkit::SolverError&) {
+    // the caller checks what was reported before the failure
+  }
+  return reported;
+}
+
+// Empty when the fractions are what the header promises for a completed triangulation: at least
+// one call, strictly increasing values in (0, 1], the last one exactly 1.
+std::string progress_problem(const std::vector<double>& reported) {
+  if (reported.empty()) return "the progress callback never fired";
+  for (std::size_t i = 0; i < reported.size(); ++i) {
+    if (!(reported[i] > 0.0 && reported[i] <= 1.0))
+      return "fraction " + std::to_string(reported[i]);
+    if (i > 0 && !(reported[i] > reported[i - 1]))
+      return "fraction " + std::to_string(i) + " not above the one before";
+  }
+  if (reported.back() != 1.0) return "the last fraction is " + std::to_string(reported.back());
+  return "";
 }
 
 }  // namespace
@@ -319,26 +347,74 @@ TEST_CASE("compatible_triangulation: stats count every Steiner point") {
   CHECK(failures.empty());
 }
 
-TEST_CASE("compatible_triangulation: the Steiner budget and the progress callback") {
-  const std::vector<CorpusCase> cases = corpus();
-  const auto it = std::find_if(cases.begin(), cases.end(),
-                               [](const CorpusCase& c) { return c.name == "fig31_hexagons"; });
-  REQUIRE(it != cases.end());
+TEST_CASE("compatible_triangulation: the Steiner budget") {
+  const CorpusCase fig31 = corpus_case("fig31_hexagons");
   CompatibleTriangulationOptions none;
   none.max_steiner = 0;
-  CHECK_THROWS_AS(compatible_triangulation(it->source, it->target, none), morphkit::SolverError);
+  CHECK_THROWS_AS(compatible_triangulation(fig31.source, fig31.target, none),
+                  morphkit::SolverError);
+  // Progress does not reach 1 when the triangulation fails.
+  const auto reported = progress_of(fig31.source, fig31.target, none);
+  for (double f : reported) CHECK(f < 1.0);
+}
 
-  std::vector<double> reported;
-  CompatibleTriangulationOptions options;
-  options.progress = [&](double f) { reported.push_back(f); };
-  const auto human = std::find_if(cases.begin(), cases.end(), [](const CorpusCase& c) {
-    return c.name == "human_vs_airplane";
-  });
-  REQUIRE(human != cases.end());
-  compatible_triangulation(human->source, human->target, options);
+TEST_CASE("compatible_triangulation: progress rises strictly and reaches 1 exactly at the end") {
+  std::vector<std::string> failures;
+  std::size_t total = 0;
+  auto check_pair = [&](const std::string& label, const Points2& P, const Points2& Q) {
+    ++total;
+    try {
+      CompatibleTriangulationStats stats;
+      const auto reported = progress_of(P, Q, {}, &stats);
+      std::string p = progress_problem(reported);
+      // Without abandoned splits every leaf reports a larger fraction than the one before.
+      if (p.empty() && stats.abandoned_splits == 0 && reported.size() != std::size_t(stats.leaves))
+        p = std::to_string(reported.size()) + " calls for " + std::to_string(stats.leaves) +
+            " leaves";
+      if (!p.empty()) failures.push_back(label + ": " + p);
+    } catch (const std::exception& e) {
+      failures.push_back(label + ": threw " + e.what());
+    }
+  };
+  // With Steiner points the old fraction (triangles over n - 2) reached 1 early.
+  for (const char* name : {"fig31_hexagons", "human_vs_airplane", "spiral_vs_stick"}) {
+    const CorpusCase c = corpus_case(name);
+    check_pair(name, c.source, c.target);
+  }
+  for (int i = 0; i < 40; ++i) {
+    const RandomPair pair = random_pair(i * 13 + 2);
+    check_pair(pair.label, pair.source, pair.target);
+  }
+  INFO(summary(failures, total));
+  CHECK(failures.empty());
+  // A convex pair is one leaf: one call, with 1.
+  const Points2 square = morphkit::test::polygon({0, 0, 1, 0, 1, 1, 0, 1});
+  CHECK(progress_of(square, transformed(square, 30, 2, 1, 1)) == std::vector<double>{1.0});
+}
+TEST_CASE("compatible_triangulation: progress never decreases when splits are abandoned") {
+  // A Steiner budget just below what the first choices need makes subtrees fail: their splits are
+  // rolled back and the next ones tried (found by search over the random pairs).
+  for (const auto& [index, budget] : {std::pair<int, int>{1, 2}, {3, 25}}) {
+    const RandomPair pair = random_pair(index);
+    CompatibleTriangulationOptions options;
+    options.max_steiner = budget;
+    CompatibleTriangulationStats stats;
+    const auto reported = progress_of(pair.source, pair.target, options, &stats);
+    INFO(pair.label << ", budget " << budget);
+    CHECK(stats.abandoned_splits > 0);
+    CHECK(progress_problem(reported) == "");
+    CHECK(result_problem(compatible_triangulation(pair.source, pair.target, options), pair.source,
+                         pair.target) == "");
+  }
+  // When the retries cannot help, the fractions still rise but never reach 1.
+  const CorpusCase ls = corpus_case("letter_L_vs_S");
+  CompatibleTriangulationOptions tight;
+  tight.max_steiner = 2;
+  CompatibleTriangulationStats stats;
+  const auto reported = progress_of(ls.source, ls.target, tight, &stats);
+  CHECK(stats.abandoned_splits > 0);
   for (std::size_t i = 0; i < reported.size(); ++i) {
-    CHECK(reported[i] >= 0.0);
-    CHECK(reported[i] <= 1.0);
-    if (i > 0) CHECK(reported[i] >= reported[i - 1]);
+    CHECK(reported[i] < 1.0);
+    if (i > 0) CHECK(reported[i] > reported[i - 1]);
   }
 }
