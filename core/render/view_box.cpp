@@ -12,7 +12,8 @@ namespace morphkit {
 ViewBox fit_view_box(const std::vector<const Points2*>& frames, int width, int height,
                      double margin) {
   if (width <= 0 || height <= 0) throw InvalidInput("fit_view_box: picture size must be positive");
-  if (!(margin >= 0)) throw InvalidInput("fit_view_box: margin must not be negative");
+  if (std::isnan(margin) || margin < 0)
+    throw InvalidInput("fit_view_box: margin must not be negative");
   double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
   for (const Points2* p : frames) {
     if (!p || p->rows() == 0) continue;
