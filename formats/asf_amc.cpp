@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/geometry/pi.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
 
@@ -96,7 +97,7 @@ struct Bone {
 struct Asf {
   std::vector<Bone> bones;  // bones[0] is the root; parents precede children after sorting
   double length_unit = 1;
-  double to_radians = 3.14159265358979323846 / 180;
+  double to_radians = kPi / 180;
   std::map<std::string, int> index;
 };
 
@@ -130,7 +131,7 @@ Asf read_asf(const std::string& file) {
       if (w[0] == "angle") {
         need(2);
         if (w[1] != "deg" && w[1] != "rad") fail(file, l.line, "angle must be deg or rad");
-        asf.to_radians = w[1] == "rad" ? 1.0 : 3.14159265358979323846 / 180;
+        asf.to_radians = w[1] == "rad" ? 1.0 : kPi / 180;
       }
     } else if (section == ":root") {
       if (w[0] == "order") {
@@ -300,7 +301,7 @@ SkeletonSequence read_asf_amc_skeletons(const std::string& asf_path, const std::
     const std::vector<std::string>& w = l.words;
     if (w[0][0] == ':') {
       if (w[0] == ":RADIANS") to_radians = 1;
-      if (w[0] == ":DEGREES") to_radians = 3.14159265358979323846 / 180;
+      if (w[0] == ":DEGREES") to_radians = kPi / 180;
       continue;
     }
     if (w.size() == 1 && w[0].find_first_not_of("0123456789") == std::string::npos) {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/geometry/pi.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
 #include "formats/place_mocap_clip.h"
@@ -131,7 +132,7 @@ void parse_joint(Parser& p, std::vector<BvhJoint>& joints, int parent, const std
 }
 
 Eigen::Matrix3d rotation(const std::string& axis, double degrees) {
-  const double a = degrees * 3.14159265358979323846 / 180;
+  const double a = degrees * kPi / 180;
   const Eigen::Vector3d u = axis[0] == 'X'   ? Eigen::Vector3d::UnitX()
                             : axis[0] == 'Y' ? Eigen::Vector3d::UnitY()
                                              : Eigen::Vector3d::UnitZ();

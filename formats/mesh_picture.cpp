@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
@@ -18,7 +19,6 @@ namespace {
 
 constexpr int kShift = 4;  // sub-pixel bits for OpenCV drawing
 constexpr double kSubpixel = 1 << kShift;
-constexpr double kPi = 3.14159265358979323846;
 
 const cv::Scalar kBackground(255, 255, 255);
 const cv::Scalar kFill(228, 228, 228);

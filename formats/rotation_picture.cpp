@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/output_file.h"
@@ -16,7 +17,6 @@ namespace morphkit {
 namespace {
 
 constexpr int kShift = 4;  // sub-pixel bits for OpenCV drawing
-constexpr double kPi = 3.14159265358979323846;
 
 // White at 0, towards red (BGR) for positive, blue for negative; s in [-1, 1].
 cv::Scalar diverging(double s) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/geometry/polygon_problem.h"
 #include "formats/format_error.h"
 #include "formats/image_decoder.h"
 #include "formats/output_file.h"
@@ -98,35 +99,12 @@ Contour without_pinches(const Contour& contour) {
   return clean_cyclic(best, false);
 }
 
-int orientation(const cv::Point& a, const cv::Point& b, const cv::Point& c) {
-  const long long v = cross(a, b, c);
-  return (v > 0) - (v < 0);
-}
-
-bool on_segment(const cv::Point& a, const cv::Point& b, const cv::Point& p) {
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
-         p.y <= std::max(a.y, b.y);
-}
-
-bool segments_meet(const cv::Point& a, const cv::Point& b, const cv::Point& c, const cv::Point& d) {
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
-         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
-}
-
-// Exact O(n^2) test that no two non-adjacent edges meet (integer coordinates); the cleaned
-// contours it sees after simplification have a few hundred vertices.
+// Exact (integer coordinates are exact doubles); the cleaned contours it sees after
+// simplification have a few hundred vertices.
 bool is_simple(const Contour& c) {
-  const std::size_t n = c.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;
-      if (segments_meet(c[i], c[i + 1], c[j], c[(j + 1) % n])) return false;
-    }
-  }
-  return true;
+  Points2 P(static_cast<Eigen::Index>(c.size()), 2);
+  for (std::size_t i = 0; i < c.size(); ++i) P.row(static_cast<Eigen::Index>(i)) << c[i].x, c[i].y;
+  return !polygon_problem(P);
 }
 
 // Douglas-Peucker can cut across a narrow part; halve the tolerance until the result is simple.

@@ -8,17 +8,11 @@
 
 #include "core/deform/body_part.h"
 #include "core/errors.h"
+#include "core/geometry/segment_distance.h"
 #include "core/geometry/vec2.h"
 
 namespace morphkit {
 namespace {
-
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
 
 // A point set within `radius` of a convex or simple polygon (a single point or segment for the
 // discs and capsules), with the depth and part it is drawn with.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/geometry/pi.h"
 #include "core/geometry/vec2.h"
 
 namespace morphkit {
@@ -21,8 +22,8 @@ inline double interior_angle(const std::vector<Vec2>& poly, int i) {
   return ccw_angle(poly[(i + 1) % n] - v, poly[(i + n - 1) % n] - v);
 }
 
-inline bool is_reflex_angle(double angle) { return angle > M_PI + kFlatAngleTolerance; }
-inline bool is_flat_angle(double angle) { return std::abs(angle - M_PI) <= kFlatAngleTolerance; }
+inline bool is_reflex_angle(double angle) { return angle > kPi + kFlatAngleTolerance; }
+inline bool is_flat_angle(double angle) { return std::abs(angle - kPi) <= kFlatAngleTolerance; }
 
 /// Smallest of the two angles into which direction d (pointing into the polygon) splits the
 /// interior angle at vertex v of the counter-clockwise polygon `poly`.
@@ -31,13 +32,6 @@ inline double split_angle(const std::vector<Vec2>& poly, int v, const Vec2& d) {
   const Vec2 next = poly[(v + 1) % n] - poly[v];
   const Vec2 prev = poly[(v + n - 1) % n] - poly[v];
   return std::min(ccw_angle(next, d), ccw_angle(d, prev));
-}
-
-/// True when no vertex of the counter-clockwise polygon is reflex (flat vertices allowed).
-inline bool is_weakly_convex(const std::vector<Vec2>& poly) {
-  for (int i = 0; i < static_cast<int>(poly.size()); ++i)
-    if (is_reflex_angle(interior_angle(poly, i))) return false;
-  return true;
 }
 
 }  // namespace morphkit

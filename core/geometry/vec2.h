@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "core/geometry/pi.h"
+
 namespace morphkit {
 
 using Vec2 = Eigen::Vector2d;
@@ -18,7 +20,7 @@ inline double orient2(const Vec2& a, const Vec2& b, const Vec2& c) { return cros
 /// Counter-clockwise angle in [0, 2 pi) that turns direction a onto direction b.
 inline double ccw_angle(const Vec2& a, const Vec2& b) {
   double t = std::atan2(cross2(a, b), a.dot(b));
-  if (t < 0) t += 2.0 * M_PI;
+  if (t < 0) t += 2.0 * kPi;
   return t;
 }
 

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
+#include "core/geometry/triangle_gradients.h"
+#include "core/geometry/triangle_min_angle.h"
 #include "core/geometry/vec2.h"
 
 namespace morphkit {
@@ -19,14 +22,9 @@ using Mat2 = Eigen::Matrix2d;
 // B_f = [v0 v1 v2] * G^T for any placement v of its vertices.
 using Gradients = Eigen::Matrix<double, 2, 3>;
 
-double corner_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return angle_between(b - a, c - a) * 180.0 / 3.14159265358979323846;
-}
-
+// Degrees as (radians * 180) / pi, the rounding the rotation assignment was tuned with.
 double min_angle_deg(const Points2& V, int a, int b, int c) {
-  const Vec2 p = V.row(a), q = V.row(b), r = V.row(c);
-  return std::min(
-      {corner_angle_deg(p, q, r), corner_angle_deg(q, r, p), corner_angle_deg(r, p, q)});
+  return triangle_min_angle(V.row(a), V.row(b), V.row(c)) * 180.0 / kPi;
 }
 
 Mat2 edge_matrix(const Points2& V, int a, int b, int c) {
@@ -145,7 +143,8 @@ void ArapInterpolator::Impl::solve(double t, const Eigen::VectorXd& w, const Wei
     const Eigen::Matrix<double, 2, 3> contribution = w[f] * (At * gradients[f]);
     for (int k = 0; k < 3; ++k) rhs.row(mesh.triangles(f, k)) += contribution.col(k).transpose();
   }
-  const Eigen::RowVector2d fixed_at = (1.0 - t) * mesh.source.row(fixed) + t * mesh.target.row(fixed);
+  const Eigen::RowVector2d fixed_at =
+      (1.0 - t) * mesh.source.row(fixed) + t * mesh.target.row(fixed);
   reduced_rhs.resize(nv - 1, 2);
   for (int i = 0; i < nv; ++i) {
     if (reduced[i] >= 0) reduced_rhs.row(reduced[i]) = rhs.row(i);
@@ -183,9 +182,7 @@ ArapInterpolator::ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions
     beta[f] = std::atan2(A(1, 0) - A(0, 1), A(0, 0) + A(1, 1));
     m.stretch[f] = rotation(beta[f]).transpose() * A;
     m.stretch[f](0, 1) = m.stretch[f](1, 0) = 0.5 * (m.stretch[f](0, 1) + m.stretch[f](1, 0));
-    m.gradients[f].col(1) = Pinv.row(0).transpose();
-    m.gradients[f].col(2) = Pinv.row(1).transpose();
-    m.gradients[f].col(0) = -m.gradients[f].col(1) - m.gradients[f].col(2);
+    m.gradients[f] = triangle_gradients(mesh.source.row(a), mesh.source.row(b), mesh.source.row(c));
     min_angle[f] =
         std::min(min_angle_deg(mesh.source, a, b, c), min_angle_deg(mesh.target, a, b, c));
     const double area = 0.5 * P.determinant();

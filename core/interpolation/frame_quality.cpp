@@ -3,11 +3,13 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "core/errors.h"
-#include "core/geometry/vec2.h"
+#include "core/geometry/pi.h"
+#include "core/geometry/triangle_angles.h"
 
 namespace morphkit {
 namespace {
@@ -39,9 +41,8 @@ FrameQuality frame_quality(const Points2& source, const Points2& frame, const Tr
     const Eigen::Matrix2d P = edges(source, a, b, c), Q = edges(frame, a, b, c);
     source_area += 0.5 * P.determinant();
     frame_area += 0.5 * Q.determinant();
-    const Vec2 p = frame.row(a), r = frame.row(b), s = frame.row(c);
-    q.min_angle = std::min({q.min_angle, angle_between(r - p, s - p), angle_between(s - r, p - r),
-                            angle_between(p - s, r - s)});
+    const std::array<double, 3> angles = triangle_angles(frame.row(a), frame.row(b), frame.row(c));
+    q.min_angle = std::min({q.min_angle, angles[0], angles[1], angles[2]});
     const Eigen::Matrix2d B = Q * P.inverse();
     // Closed-form singular values of a 2x2 matrix, accurate enough for metrics.
     const double e = 0.5 * (B(0, 0) + B(1, 1)), g = 0.5 * (B(1, 0) - B(0, 1));
@@ -60,7 +61,7 @@ FrameQuality frame_quality(const Points2& source, const Points2& frame, const Tr
     distortion_sum += d;
     ++counted;
   }
-  q.min_angle *= 180.0 / 3.14159265358979323846;
+  q.min_angle *= 180.0 / kPi;
   q.mean_distortion = counted ? distortion_sum / counted : std::numeric_limits<double>::infinity();
   q.area_ratio = frame_area / source_area;
   return q;

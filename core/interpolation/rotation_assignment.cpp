@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
 struct Adjacency {

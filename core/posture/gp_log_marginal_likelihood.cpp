@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 
 namespace morphkit {
 
@@ -31,7 +32,7 @@ double gp_log_marginal_likelihood(const Eigen::MatrixXd& X, const Eigen::MatrixX
   const Eigen::MatrixXd alpha = llt.solve(Y);
   const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
   const double lml = -0.5 * (Y.array() * alpha.array()).sum() - 0.5 * m * log_det -
-                     0.5 * m * n * std::log(2.0 * 3.14159265358979323846);
+                     0.5 * m * n * std::log(2.0 * kPi);
   if (!gradient) return lml;
 
   const Eigen::MatrixXd K_inv = llt.solve(Eigen::MatrixXd::Identity(n, n));

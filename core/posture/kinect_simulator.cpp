@@ -4,13 +4,13 @@
 #include <cmath>
 #include <utility>
 
+#include "core/geometry/pi.h"
 #include "core/posture/random.h"
 #include "core/posture/retarget.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::pair<int, int> kLeftRight[] = {{4, 8},   {5, 9},   {6, 10},  {7, 11},
                                               {12, 16}, {13, 17}, {14, 18}, {15, 19}};
 

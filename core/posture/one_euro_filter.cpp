@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 
 namespace morphkit {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The smoothing factor of a first-order low-pass filter of cutoff `cutoff` Hz sampled at `rate`.
 double alpha(double cutoff, double rate) { return 1 / (1 + rate / (2 * kPi * cutoff)); }

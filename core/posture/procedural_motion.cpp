@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/posture/random.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using V = Eigen::RowVector3d;
 
 // A limb direction swung by `angle` about the body's left-right axis: 0 points down, positive

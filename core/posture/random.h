@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/geometry/pi.h"
+
 namespace morphkit {
 
 /// splitmix64 with its own uniform and normal draws: the same sequence for a seed on every
@@ -23,7 +25,7 @@ public:
   /// Standard normal (Box-Muller).
   double normal() {
     const double u = 1.0 - uniform(), v = uniform();
-    return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
+    return std::sqrt(-2.0 * std::log(u)) * std::cos(2 * kPi * v);
   }
 
 private:

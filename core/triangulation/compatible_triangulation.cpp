@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/geometry/polygon_angles.h"
 #include "core/geometry/validate_polygon.h"
 #include "core/triangulation/convex_pair_triangulation.h"
@@ -265,7 +266,7 @@ private:
       const Vec2 d = poly[s][w] - poly[s][v];
       const Vec2 next = poly[s][(v + 1) % n] - poly[s][v];
       const Vec2 prev = poly[s][(v + n - 1) % n] - poly[s][v];
-      return ccw_angle(next, d) < M_PI - kFlatAngleTolerance && ccw_angle(d, prev) < M_PI - kFlatAngleTolerance;
+      return ccw_angle(next, d) < kPi - kFlatAngleTolerance && ccw_angle(d, prev) < kPi - kFlatAngleTolerance;
     };
     struct Chord {
       int progress;
@@ -536,7 +537,7 @@ private:
                                const std::vector<Vec2>& steiner) {
     const int n = static_cast<int>(poly.size());
     auto at = [&](int i) -> const Vec2& { return i < n ? poly[i] : steiner[i - n]; };
-    double m = M_PI;
+    double m = kPi;
     for (const auto& f : t.triangles)
       for (int k = 0; k < 3; ++k)
         m = std::min(m, angle_between(at(f[(k + 1) % 3]) - at(f[k]), at(f[(k + 2) % 3]) - at(f[k])));

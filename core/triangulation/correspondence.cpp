@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/geometry/validate_polygon.h"
 
 namespace morphkit {
@@ -117,8 +118,6 @@ void check_anchor_order(const std::vector<int>& idx, int m, const std::string& w
     previous = offset;
   }
 }
-
-constexpr double kPi = 3.14159265358979323846;
 
 // X moved and scaled to centroid 0 and RMS radius 1.
 Points2 normalised(const Points2& X) {

@@ -7,12 +7,13 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/geometry/vec2.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / kPi;
 // Fixed histogram ranges keep histograms of different meshes comparable bin by bin.
 constexpr double kAreaRatioRange = 4.0;
 

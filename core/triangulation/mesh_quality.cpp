@@ -2,15 +2,17 @@
 #include "core/triangulation/mesh_quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
+#include "core/geometry/triangle_angles.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Slack on the "at or below" thresholds so that an exact 10-degree angle counts despite rounding.
 constexpr double kThresholdSlack = 1e-9;
 
@@ -26,16 +28,6 @@ void check_indices(const Triangles& F, Eigen::Index nv, const char* what) {
   }
 }
 
-// Interior angle at a in triangle (a, b, c), in degrees; atan2 stays accurate for slivers.
-double corner_angle(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b,
-                    const Eigen::RowVector2d& c) {
-  const Eigen::RowVector2d u = b - a;
-  const Eigen::RowVector2d v = c - a;
-  const double cross = u(0) * v(1) - u(1) * v(0);
-  const double dot = u.dot(v);
-  return std::atan2(std::abs(cross), dot) * (180.0 / kPi);
-}
-
 }  // namespace
 
 AngleStats angle_stats(const Points2& V, const Triangles& F) {
@@ -48,9 +40,10 @@ AngleStats angle_stats(const Points2& V, const Triangles& F) {
   long long le15 = 0;
   long long le20 = 0;
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const std::array<double, 3> corners =
+        triangle_angles(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
     for (int k = 0; k < 3; ++k) {
-      const double angle =
-          corner_angle(V.row(F(f, k)), V.row(F(f, (k + 1) % 3)), V.row(F(f, (k + 2) % 3)));
+      const double angle = corners[k] * (180.0 / kPi);
       s.min_angle = std::min(s.min_angle, angle);
       sum += angle;
       le10 += angle <= 10.0 + kThresholdSlack;

@@ -11,6 +11,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 
 namespace morphkit {
 namespace {
@@ -30,7 +31,7 @@ Eigen::Matrix2d triangle_edges(double alpha, double beta) {
 // K(theta): the largest singular-value ratio of the affine map between two triangles with all
 // angles >= theta, over a grid of angle triples (the extreme shapes are on it).
 double max_affine_distortion(double theta_deg) {
-  const double pi = std::acos(-1.0);
+  const double pi = kPi;
   const double theta = theta_deg * pi / 180.0, span = pi - 3.0 * theta;
   std::vector<Eigen::Matrix2d> shapes;
   for (int i = 0; i <= kGridSteps; ++i) {

@@ -3,16 +3,10 @@
 
 #include <algorithm>
 
+#include "core/geometry/pi.h"
+#include "core/geometry/triangle_min_angle.h"
+
 namespace morphkit {
-namespace {
-
-double min_angle(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return std::min({angle_between(b - a, c - a), angle_between(c - b, a - b),
-                   angle_between(a - c, b - c)});
-}
-
-}  // namespace
-
 namespace {
 
 std::vector<std::vector<int>> all_sight_lines(const PolygonVisibility& v, int n) {
@@ -42,7 +36,7 @@ SteinerFreeTable::SteinerFreeTable(const std::vector<Vec2>& p, const std::vector
       if (in_p[i * n + j]) usable[i * n + j] = usable[j * n + i] = 1;
   for (int i = 0; i < n; ++i) {
     usable[i * n + (i + 1) % n] = usable[((i + 1) % n) * n + i] = 1;
-    best_[i * n + 1] = M_PI;
+    best_[i * n + 1] = kPi;
   }
   // The apex k of the triangle on chord (i, j) must itself be joined to i by a usable chord:
   // iterate over those only (by offset from i), which makes the programme O(chords x degree).
@@ -62,7 +56,8 @@ SteinerFreeTable::SteinerFreeTable(const std::vector<Vec2>& p, const std::vector
         const double left = best_[i * n + m], right = best_[k * n + len - m];
         if (left <= value || right <= value) continue;
         if (orient2(p[i], p[k], p[j]) <= 0 || orient2(q[i], q[k], q[j]) <= 0) continue;
-        const double v = std::min({left, right, min_angle(p[i], p[k], p[j]), min_angle(q[i], q[k], q[j])});
+        const double v = std::min({left, right, triangle_min_angle(p[i], p[k], p[j]),
+                                 triangle_min_angle(q[i], q[k], q[j])});
         if (v > value) {
           value = v;
           arg = k;

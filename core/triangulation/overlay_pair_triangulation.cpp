@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/triangulation/cdt_cgal.h"
 
 namespace morphkit {
@@ -79,7 +80,7 @@ PairTriangulation overlay_pair_triangulation(const std::vector<Vec2>& p, const s
   std::vector<Vec2> domain(n);
   for (int i = 0; i < n; ++i) {
     const double jitter = 0.35 * std::fmod(i * 0.6180339887498949, 1.0);
-    const double theta = 2.0 * M_PI * (i + jitter) / n;
+    const double theta = 2.0 * kPi * (i + jitter) / n;
     domain[i] = Vec2(std::cos(theta), std::sin(theta));
   }
 

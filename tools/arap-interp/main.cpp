@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/smoothstep.h"
 #include "core/interpolation/arap_interpolator.h"
 #include "core/interpolation/frame_quality.h"
 #include "core/triangulation/check_compatible_mesh.h"
@@ -36,7 +37,7 @@ std::vector<double> frame_times(const Args& a) {
     if (!(t >= 0.0 && t <= 1.0)) {
       throw InvalidInput("--times: " + std::to_string(t) + " is outside [0, 1]");
     }
-    if (a.ease == Ease::smoothstep) t = t * t * (3.0 - 2.0 * t);
+    if (a.ease == Ease::smoothstep) t = smoothstep(t);
   }
   return times;
 }

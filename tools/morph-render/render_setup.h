@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/pi.h"
 #include "core/render/image_covers_mesh.h"
 #include "formats/colour_legend.h"
 #include "formats/format_error.h"
@@ -80,8 +81,8 @@ inline void colour_range(Setup& s, const MorphFrames& m, const std::string& name
   if (!(lo <= hi)) lo = hi = 0;
   o.value_lo = lo, o.value_hi = hi;
   const bool degrees = o.color_by == ColorBy::rotation;
-  s.legend_lo = format("%.3g", degrees ? lo * 180 / M_PI : lo) + (degrees ? " deg" : "");
-  s.legend_hi = format("%.3g", degrees ? hi * 180 / M_PI : hi) + (degrees ? " deg" : "");
+  s.legend_lo = format("%.3g", degrees ? lo * 180 / kPi : lo) + (degrees ? " deg" : "");
+  s.legend_hi = format("%.3g", degrees ? hi * 180 / kPi : hi) + (degrees ? " deg" : "");
 }
 
 /// @throws FormatError, InvalidInput for bad textures or frames; CLI::ValidationError (usage)

@@ -17,7 +17,9 @@
 
 #include "core/deform/capsule_silhouette.h"
 #include "core/deform/joint_camera.h"
+#include "core/geometry/pi.h"
 #include "core/geometry/polygon.h"
+#include "core/geometry/triangle_min_angle.h"
 #include "core/triangulation/cdt_cgal.h"
 
 namespace morphkit::test {
@@ -147,15 +149,7 @@ inline GridMesh contour_mesh(const SilhouetteMask& mask, int spacing, int step) 
 
 // Smallest angle of triangle f, in degrees.
 inline double triangle_min_angle(const Points2& V, const Triangles& F, Eigen::Index f) {
-  double smallest = 180;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector2d a = V.row(F(f, k)), b = V.row(F(f, (k + 1) % 3)),
-                          c = V.row(F(f, (k + 2) % 3));
-    const Eigen::Vector2d u = b - a, w = c - a;
-    const double angle = std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w));
-    smallest = std::min(smallest, angle * 180 / 3.14159265358979323846);
-  }
-  return smallest;
+  return morphkit::triangle_min_angle(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))) * 180 / kPi;
 }
 
 inline double mesh_min_angle(const Points2& V, const Triangles& F) {
@@ -273,7 +267,7 @@ inline RandomPose random_pose(std::mt19937& rng, const Joints2& rest) {
   auto uniform = [&](double lo, double hi) {
     return std::uniform_real_distribution<double>(lo, hi)(rng);
   };
-  const double deg = 3.14159265358979323846 / 180;
+  const double deg = kPi / 180;
   Depth local = Depth::Zero(), length = Depth::Ones(), depth = Depth::Zero();
   for (const char* torso :
        {"Spine", "ShoulderCenter", "ShoulderLeft", "ShoulderRight", "HipLeft", "HipRight"}) {

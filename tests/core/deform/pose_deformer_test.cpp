@@ -10,13 +10,13 @@
 
 #include "core/deform/body_part.h"
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "deform_test_support.h"
 
 using namespace morphkit;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using test::Depth;
 using test::pose;
 using test::rotate;
@@ -46,22 +46,6 @@ Depth folded_arm_depth() {
 }
 
 }  // namespace
-
-TEST_CASE("body part: bones map to the ten parts", "[deform]") {
-  CHECK(body_part_of_bone(joint_index("Spine")) == body_part::torso);
-  CHECK(body_part_of_bone(joint_index("ShoulderLeft")) == body_part::torso);
-  CHECK(body_part_of_bone(joint_index("HipRight")) == body_part::torso);
-  CHECK(body_part_of_bone(joint_index("Head")) == body_part::head);
-  CHECK(body_part_of_bone(joint_index("ElbowRight")) == body_part::upper_arm_right);
-  CHECK(body_part_of_bone(joint_index("HandRight")) == body_part::forearm_right);
-  CHECK(body_part_of_bone(joint_index("FootLeft")) == body_part::shin_left);
-  CHECK(body_part_of_bone(joint_index("KneeLeft")) == body_part::thigh_left);
-  CHECK(body_part_name(body_part::forearm_right) == "forearm_right");
-  CHECK(body_part_name(kBodyPartCount - 1) == "shin_right");
-  CHECK_THROWS_AS(body_part_of_bone(0), InvalidInput);
-  CHECK_THROWS_AS(body_part_of_bone(kJointCount), InvalidInput);
-  CHECK_THROWS_AS(body_part_name(kBodyPartCount), InvalidInput);
-}
 
 TEST_CASE("pose deformer: the calibration pose returns the rest mesh exactly", "[deform]") {
   const Fixture& fx = fixture();

@@ -9,13 +9,13 @@
 
 #include "core/deform/body_part.h"
 #include "core/deform/pose_deformer.h"
+#include "core/geometry/pi.h"
 #include "deform_test_support.h"
 
 using namespace morphkit;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
 using test::Depth;
 using test::pose;
