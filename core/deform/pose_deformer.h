@@ -54,37 +54,13 @@ struct PoseDeformation {
   std::vector<std::pair<int, int>> overlapping_parts;
 };
 
-/// Binding (once, in the constructor). Each vertex goes to the nearest bone segment of the rest
-/// skeleton among those it "sees" (the straight line to the bone's closest point stays on the
-/// mesh), so that no vertex is bound or blended across the background. The second nearest seen
-/// bone m sets its blend coordinate s: for bones sharing a joint J, s = (p - J) . n with n the unit
-/// difference of the two bone directions leaving J (signed distance to their bisector); otherwise
-/// s = the difference of the two distances. Where |s| < w = blend_width * (shorter bone length)
-/// the weights are smoothstep((s + w) / 2w) and its complement; elsewhere the vertex is rigidly
-/// bound. A triangle's dominant bone holds the largest summed weight of its three vertices (ties:
-/// lower bone), and gives its part and depth.
-/// Deforming. Bone j maps its rest segment onto the posed one by the rotation between their
-/// directions and the translation of midpoint onto midpoint (lengths kept, so foreshortening is
-/// shared by both ends). Rigid vertices move by their bone's map exactly; blend-zone vertices
-/// start at linear blend skinning and are refined by ARAP (Sorkine and Alexa 2007: cotangent
-/// weights, per-vertex rotations) with all rigid vertices as handles; the normal matrix of the
-/// blend-zone vertices is factorised once, in the constructor.
-/// Untangling. Where the rigid handles on the two sides of a crease overlap (an armpit closing,
-/// an elbow bent far) the blend band has no room and ARAP folds it. Then, for up to
-/// options.untangle_rounds rounds, each starting from the state with the fewest inverted
-/// triangles so far: the vertices within k rings (round k) of every triangle inverted so far are
-/// released, blend-zone and rigid alike, everything else staying fixed where it is; the inverted
-/// triangles' weights are raised x8 and the released region is re-solved by weighted
-/// per-triangle ARAP (energy sum_f w_f A_f |J_f - R_f|^2, factorised per round; a folded
-/// triangle's R_f is its dominant bone's rotation), kept only if it reduces the inverted count;
-/// then Gauss-Seidel sweeps move each released vertex with an inverted incident triangle the least
-/// distance that brings every incident triangle to a positive height (0.2 of its rest height, or
-/// less if its one-ring kernel is too small), or, with an empty kernel, to the point maximising the
-/// smallest relative height (optimisation-based untangling), within 1.5 of its shortest incident
-/// rest edge of where the round found it. Released vertices are no longer rigid
-/// (PoseDeformation::rigid); vertices never released keep their bone's map exactly; at the
-/// calibration posture nothing is inverted, so nothing runs.
-/// Overlaps: a bounding-box grid, then exact clipped intersection areas.
+/// Deforms a calibration mesh into postures of its skeleton. The constructor checks the input,
+/// binds the mesh to the skeleton (bind_skeleton()) and factorises the ARAP system of the blend
+/// bands; deform() moves each bone rigidly (rotation between the rest and posed directions,
+/// midpoint onto midpoint), rigid vertices by their bone's map exactly, blend-band vertices by
+/// linear blend skinning refined by ARAP (Sorkine and Alexa 2007) with the rigid vertices as
+/// handles, untangles any folded triangles (Untangler) and reports overlapping parts
+/// (part_overlaps()). docs/man/pose-deform.md, "The deformation", gives the details.
 class PoseDeformer {
 public:
   /// @param rest  #V by 2 calibration mesh vertices (pixels); need not be a disk
