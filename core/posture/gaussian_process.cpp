@@ -1,57 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/posture/gaussian_process.h"
 
-#include <LBFGSB.h>
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
 #include "core/errors.h"
-#include "core/posture/gp_log_marginal_likelihood.h"
-#include "core/posture/scoped_fp_traps_off.h"
+#include "core/posture/fit_gp_hyperparameters.h"
 
 namespace morphkit {
-namespace {
-
-GpHyperparameters from_log(const Eigen::VectorXd& p) {
-  GpHyperparameters h;
-  h.theta0 = std::exp(p[0]);
-  h.theta1 = std::exp(p[1]);
-  h.beta = std::exp(p[2]);
-  h.w = p.tail(p.size() - 3).array().exp();
-  return h;
-}
-
-// -LML and its gradient for the minimiser; remembers the best point, because a failed line
-// search (LBFGSpp throws) must still leave us with the best parameters seen.
-struct Objective {
-  Objective(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) : X(x), Y(y) {}
-  const Eigen::MatrixXd& X;
-  const Eigen::MatrixXd& Y;
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_p;
-  int evaluations = 0;
-
-  double operator()(const Eigen::VectorXd& p, Eigen::VectorXd& grad) {
-    ++evaluations;
-    try {
-      Eigen::VectorXd g;
-      const double lml = gp_log_marginal_likelihood(X, Y, from_log(p), &g);
-      if (!std::isfinite(lml) || !g.allFinite()) throw SolverError("non-finite likelihood");
-      grad = -g;
-      if (-lml < best) best = -lml, best_p = p;
-      return -lml;
-    } catch (const SolverError&) {
-      grad.setZero(p.size());
-      return std::numeric_limits<double>::max() / 4;
-    }
-  }
-};
-
-}  // namespace
 
 GaussianProcess::GaussianProcess(Eigen::MatrixXd X, Eigen::MatrixXd Y, GpHyperparameters h)
     : X_(std::move(X)), Y_(std::move(Y)), h_(std::move(h)) {
@@ -76,36 +35,16 @@ GaussianProcess GaussianProcess::fit(Eigen::MatrixXd X, Eigen::MatrixXd Y,
   const double y_var = std::max((Y.rowwise() - y_mean).array().square().mean(), 1e-8);
   const Eigen::RowVectorXd x_var =
       (X.rowwise() - X.colwise().mean()).array().square().colwise().mean();
-  Eigen::VectorXd p(3 + d), lb(3 + d), ub(3 + d);
+  Eigen::VectorXd p(3 + d);
   p[0] = std::log(y_var);
   p[1] = std::log(std::max(y_mean.squaredNorm() / Y.cols(), 1e-6));
   p[2] = std::log(10.0 / y_var);
   for (Eigen::Index k = 0; k < d; ++k) p[3 + k] = std::log(1.0 / std::max(d * x_var[k], 1e-4));
-  // Bounds: variances 1e-10..10 m^2, noise std 0.1 mm..1 m, length scales 1 mm..100 m.
-  lb << std::log(1e-10), std::log(1e-10), std::log(1.0),
-      Eigen::VectorXd::Constant(d, std::log(1e-4));
-  ub << std::log(10.0), std::log(10.0), std::log(1e8), Eigen::VectorXd::Constant(d, std::log(1e6));
-  p = p.cwiseMax(lb).cwiseMin(ub);
-
-  Objective objective(X, Y);
-  LBFGSpp::LBFGSBParam<double> param;
-  param.max_iterations = options.max_iterations;
-  param.epsilon = options.epsilon;
-  param.max_linesearch = 30;
-  LBFGSpp::LBFGSBSolver<double> solver(param);
-  double fx = 0;
-  int iterations = 0;
-  try {
-    const ScopedFpTrapsOff no_traps;  // LBFGSpp's line search may divide by zero (see there)
-    iterations = solver.minimize(objective, p, fx, lb, ub);
-  } catch (const std::exception&) {
-    iterations = options.max_iterations;  // line search gave up: keep the best point seen
-  }
-  if (objective.best_p.size() == 0) throw SolverError("GP fit: no valid hyper-parameters found");
-  GaussianProcess gp(std::move(X), std::move(Y), from_log(objective.best_p));
+  const GpHyperparameterFit fit = fit_gp_hyperparameters(X, Y, p, options);
+  GaussianProcess gp(std::move(X), std::move(Y), fit.h);
   if (stats) {
-    stats->log_likelihood = -objective.best;
-    stats->iterations = iterations;
+    stats->log_likelihood = fit.log_likelihood;
+    stats->iterations = fit.iterations;
   }
   return gp;
 }

@@ -2,16 +2,10 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "core/posture/fit_gp_hyperparameters.h"
 #include "core/posture/gp_kernel.h"
 
 namespace morphkit {
-
-struct GpFitOptions {
-  /// L-BFGS-B iterations at most per fit; with S = 50 most local fits use all of them (the
-  /// likelihood keeps creeping up), which bounds the training time.
-  int max_iterations = 50;
-  double epsilon = 1e-4;  ///< stop when the projected gradient norm is below this
-};
 
 struct GpFitStats {
   double log_likelihood = 0;  ///< eq. 5.6 at the fitted hyper-parameters
@@ -30,8 +24,8 @@ public:
   /// @throws InvalidInput on mismatched shapes; SolverError if K is not positive definite.
   GaussianProcess(Eigen::MatrixXd X, Eigen::MatrixXd Y, GpHyperparameters h);
 
-  /// Fits the hyper-parameters by maximising eq. 5.6 with its analytic gradient (L-BFGS-B on
-  /// the log parameters, box-bounded so that tiny local models cannot collapse), then factorises.
+  /// Fits the hyper-parameters by maximising eq. 5.6 (fit_gp_hyperparameters(), one ARD weight
+  /// per input, started from the targets' variance and the inputs' spread), then factorises.
   static GaussianProcess fit(Eigen::MatrixXd X, Eigen::MatrixXd Y, const GpFitOptions& options = {},
                              GpFitStats* stats = nullptr);
 

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/posture/local_gp_mixture.h"
 
-#include <LBFGSB.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,11 +8,10 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/posture/fit_gp_hyperparameters.h"
 #include "core/posture/gp_kernel.h"
-#include "core/posture/gp_log_marginal_likelihood.h"
 #include "core/posture/kmeans.h"
 #include "core/posture/posture_budget.h"
-#include "core/posture/scoped_fp_traps_off.h"
 
 namespace morphkit {
 
@@ -74,10 +71,6 @@ double LocalGpMixture::novelty(const Eigen::RowVectorXd& x) const {
 void LocalGpMixture::predict_region(std::size_t q, const Eigen::RowVectorXd& x,
                                     Eigen::RowVectorXd* mean, double* variance) const {
   const GaussianProcess& gp = regions_[q].gp;
-  if (!region_mean_) {
-    gp.predict(x, mean, variance);
-    return;
-  }
   const Eigen::RowVectorXd k = gp_kernel(x, gp.inputs(), gp.hyperparameters());
   *mean = k * gp.alpha() + (1.0 - k.dot(ones_[q].transpose())) * mean_[q];
   if (variance) {
@@ -121,7 +114,7 @@ std::vector<int> loo_inliers(const GaussianProcess& gp, double z) {
 }
 
 // Eq. 5.5 with one length scale for every input dimension (W = w I): theta0, theta1, beta, w
-// by L-BFGS-B on the log parameters, the gradient of log w the sum of the ARD ones.
+// fitted by fit_gp_hyperparameters().
 // Why (scripts/eval-posture.sh data, spatial term only, eq. 5.23 error in cm on held-out seeds,
 // mean of walk 2/3, wave 2/3, turn 2/3): ARD per region 4.46 (kNN, k = 5, on the same samples
 // 4.14); ARD with centred targets and the robust fit 4.30; per region the lower-LOO of ARD and
@@ -135,49 +128,11 @@ GaussianProcess fit_isotropic(const Eigen::MatrixXd& Xq, const Eigen::MatrixXd& 
       options.centre_targets ? Eigen::MatrixXd(Yq.rowwise() - Yq.colwise().mean()) : Yq;
   const double y_var = std::max(Yc.array().square().mean(), 1e-8);
   const double x_var = std::max((Xq.rowwise() - Xq.colwise().mean()).array().square().mean(), 1e-8);
-  Eigen::VectorXd p(4), lb(4), ub(4);
+  Eigen::VectorXd p(4);
   p << std::log(y_var), std::log(1e-6), std::log(10.0 / y_var), std::log(1.0 / (d * x_var));
-  lb << std::log(1e-10), std::log(1e-10), std::log(1.0), std::log(1e-4);
-  ub << std::log(10.0), std::log(10.0), std::log(1e8), std::log(1e6);
-  p = p.cwiseMax(lb).cwiseMin(ub);
-  const auto hyper = [&](const Eigen::VectorXd& q) {
-    GpHyperparameters h;
-    h.theta0 = std::exp(q[0]), h.theta1 = std::exp(q[1]), h.beta = std::exp(q[2]);
-    h.w = Eigen::VectorXd::Constant(d, std::exp(q[3]));
-    return h;
-  };
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_p = p;
-  auto objective = [&](const Eigen::VectorXd& q, Eigen::VectorXd& grad) {
-    try {
-      Eigen::VectorXd g;
-      const double lml = gp_log_marginal_likelihood(Xq, Yc, hyper(q), &g);
-      if (!std::isfinite(lml) || !g.allFinite()) throw SolverError("non-finite");
-      grad.resize(4);
-      grad << -g[0], -g[1], -g[2], -g.tail(d).sum();
-      if (-lml < best) best = -lml, best_p = q;
-      return -lml;
-    } catch (const SolverError&) {
-      grad.setZero(4);
-      return std::numeric_limits<double>::max() / 4;
-    }
-  };
-  LBFGSpp::LBFGSBParam<double> param;
-  param.max_iterations = options.fit.max_iterations;
-  param.epsilon = options.fit.epsilon;
-  param.max_linesearch = 30;
-  LBFGSpp::LBFGSBSolver<double> solver(param);
-  double fx = 0;
-  int iterations = options.fit.max_iterations;
-  try {
-    const ScopedFpTrapsOff no_traps;  // LBFGSpp's line search may divide by zero (see there)
-    iterations = solver.minimize(objective, p, fx, lb, ub);
-  } catch (const std::exception&) {
-    // the line search gave up: keep the best point seen
-  }
-  if (!std::isfinite(best)) throw SolverError("GP fit: no valid hyper-parameters found");
-  if (stats) stats->log_likelihood = -best, stats->iterations = iterations;
-  return GaussianProcess(Xq, Yq, hyper(best_p));
+  const GpHyperparameterFit fit = fit_gp_hyperparameters(Xq, Yc, p, options.fit);
+  if (stats) stats->log_likelihood = fit.log_likelihood, stats->iterations = fit.iterations;
+  return GaussianProcess(Xq, Yq, fit.h);
 }
 
 // Mean squared leave-one-out residual of the offsets about their mean (closed form, as above).

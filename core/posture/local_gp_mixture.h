@@ -63,7 +63,9 @@ struct LocalGpMixtureStats {
 /// Local mixture of GPs for one joint (thesis 5.2.2, Algorithm 5.1): k-means into Q regions,
 /// one GP per region with its own hyper-parameters; a prediction combines the L local models
 /// whose centres are nearest (eqs. 5.12-5.13), weighted by closeness relative to the nearest
-/// centre by default, or by the similarity of eq. 5.10 (MixtureWeights).
+/// centre by default, or by the similarity of eq. 5.10 (MixtureWeights). Each local GP has a
+/// constant prior mean, the mean of its stored targets, so that an input far from a region's
+/// samples predicts the region's mean offset, not the 0 of eq. 5.8.
 class LocalGpMixture {
 public:
   struct Region {
@@ -111,11 +113,6 @@ public:
 
   void set_nearest(int nearest);  ///< @throws InvalidInput if nearest < 1
   void set_weights(MixtureWeights weights) { weights_ = weights; }
-  /// Prior mean of each local GP: by default the mean of its stored targets (a constant mean
-  /// function, so that an input far from a region's samples predicts the region's mean offset,
-  /// not 0); false gives the zero-mean GP of eq. 5.8 as stored.
-  void set_region_mean(bool on) { region_mean_ = on; }
-  bool region_mean() const { return region_mean_; }
 
   const std::vector<Region>& regions() const { return regions_; }
   int nearest() const { return nearest_; }
@@ -133,7 +130,6 @@ private:
   /// per region: each stored input's squared distance to its nearest neighbour in the region
   std::vector<std::vector<double>> spacing_;
   double typical_spacing_ = 0;  ///< the median of all spacing_ entries (novelty()'s unit)
-  bool region_mean_ = true;
   int nearest_ = 3;
   MixtureWeights weights_ = MixtureWeights::kRelativeDistance;
 };

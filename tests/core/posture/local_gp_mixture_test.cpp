@@ -48,9 +48,16 @@ TEST_CASE("local mixture: far from every sample a local model predicts its mean 
   }
   CHECK(std::abs(mean[1] + 0.02) < 0.002);
   CHECK(noise > 0);
-  mixture.set_region_mean(false);
-  mixture.predict(far, &mean, nullptr);
-  CHECK(mean.norm() < 0.02);  // the zero-mean GP falls back to (almost) 0
+  // The stored processes themselves are zero-mean (eq. 5.8): far away they fall back to 0.
+  for (const auto& region : mixture.regions()) {
+    Eigen::RowVectorXd zero_mean;
+    region.gp.predict(far, &zero_mean, nullptr);
+    CHECK(zero_mean.norm() < 0.02);
+  }
+  // Near a training input the mixture follows the data, not the region means.
+  Eigen::RowVectorXd near;
+  mixture.predict(X.row(5), &near, nullptr);
+  CHECK((near - Y.row(5)).norm() < 0.01);
 }
 
 TEST_CASE("local mixture: the isotropic kernel has one length scale, ARD one per input",
