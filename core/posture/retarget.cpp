@@ -2,6 +2,7 @@
 #include "core/posture/retarget.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/errors.h"
@@ -15,9 +16,18 @@ Skeleton retarget(const Skeleton& s, const BoneLengths& lengths) {
     const int p = kJointParent[j];
     const Eigen::RowVector3d bone = s.row(j) - s.row(p);
     const double length = bone.norm();
-    if (!(length >= 1e-9) || !(lengths[j] > 0) || !std::isfinite(lengths[j])) {
-      throw InvalidInput("cannot retarget bone " + std::string(kJointNames[p]) + "-" +
-                         std::string(kJointNames[j]) + ": zero or invalid length");
+    // isfinite first: an ordered comparison with NaN raises FE_INVALID (a trap in test runs).
+    const bool valid_bone = std::isfinite(length) && length >= 1e-9;
+    if (!valid_bone || !std::isfinite(lengths[j]) || !(lengths[j] > 0)) {
+      const std::string bone_name =
+          "cannot retarget bone " + std::string(kJointNames[p]) + "-" + std::string(kJointNames[j]);
+      if (!std::isfinite(length)) throw InvalidInput(bone_name + ": a joint is not finite");
+      if (!valid_bone) {
+        throw InvalidInput(bone_name + ": it has zero length (below 1e-9 m), so no direction");
+      }
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", lengths[j]);
+      throw InvalidInput(bone_name + ": target length " + value + " is not positive and finite");
     }
     r.row(j) = r.row(p) + bone * (lengths[j] / length);
   }

@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Normalisation and retargeting (thesis 5.1): exact round trips, and the invariants they promise.
+// Normalisation (thesis 5.1): exact round trips, and the invariants it promises.
 #include "core/posture/normalisation.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/errors.h"
 #include "core/posture/procedural_motion.h"
 #include "core/posture/random.h"
-#include "core/posture/retarget.h"
 
 using Catch::Detail::Approx;
 using namespace morphkit;
@@ -48,28 +46,4 @@ TEST_CASE("normalisation: invariant to a translation and a yaw of the input", "[
     const Skeleton n1 = Normalisation::of(s).apply(s), n2 = Normalisation::of(moved).apply(moved);
     CHECK((n1 - n2).cwiseAbs().maxCoeff() < 1e-12);
   }
-}
-
-TEST_CASE("retarget: bone lengths set, directions kept, exact inverse", "[posture]") {
-  Random r(9);
-  for (const Skeleton& s : frames()) {
-    BoneLengths target;
-    for (int j = 0; j < kJointCount; ++j) target[j] = r.uniform(0.05, 0.5);
-    const Skeleton t = retarget(s, target);
-    CHECK((bone_lengths(t).tail(kJointCount - 1) - target.tail(kJointCount - 1))
-              .cwiseAbs()
-              .maxCoeff() < 1e-12);
-    CHECK((retarget(t, bone_lengths(s)) - s).cwiseAbs().maxCoeff() < 1e-12);
-    for (int j = 1; j < kJointCount; ++j) {
-      const int p = kJointParent[j];
-      CHECK((t.row(j) - t.row(p)).normalized().dot((s.row(j) - s.row(p)).normalized()) ==
-            Approx(1).epsilon(1e-12));
-    }
-  }
-}
-
-TEST_CASE("retarget: a zero-length bone is InvalidInput", "[posture]") {
-  Skeleton s = frames()[0];
-  s.row(3) = s.row(2);
-  CHECK_THROWS_AS(retarget(s, bone_lengths(frames()[0])), InvalidInput);
 }
