@@ -110,6 +110,18 @@ inline GridMesh grid_mesh(const SilhouetteMask& mask, int spacing) {
   return m;
 }
 
+// The calibration figure, its capsule silhouette and grid mesh at spacing 3, built once.
+struct CalibrationFigure {
+  Joints2 joints = calibration_joints();
+  SilhouetteMask mask = render_capsule_silhouette(joints, kFrame, kFrame);
+  GridMesh mesh = grid_mesh(mask, 3);
+};
+
+inline const CalibrationFigure& calibration_figure() {
+  static const CalibrationFigure f;
+  return f;
+}
+
 // A contour-only triangulation like the real pipeline's: the boundary loop of the grid mesh at
 // `spacing`, every `step`-th vertex kept, then constrained Delaunay (no interior vertex), so
 // that the limbs are strips of long thin triangles spanning their width. Empty if the

@@ -21,17 +21,6 @@ using test::Depth;
 using test::pose;
 using test::rotate;
 
-struct Fixture {
-  Joints2 joints = test::calibration_joints();
-  SilhouetteMask mask = render_capsule_silhouette(joints, test::kFrame, test::kFrame);
-  test::GridMesh mesh = test::grid_mesh(mask, 3);
-};
-
-const Fixture& fixture() {
-  static const Fixture f;
-  return f;
-}
-
 // The right forearm and hand turned about the elbow so that they cross the belly.
 Joints2 folded_arm(const Joints2& rest, double degrees) {
   Depth local = Depth::Zero();
@@ -48,7 +37,7 @@ Depth folded_arm_depth() {
 }  // namespace
 
 TEST_CASE("pose deformer: the calibration pose returns the rest mesh exactly", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   const PoseDeformation d = deformer.deform(fx.joints, Depth::Zero());
   CHECK((d.vertices - fx.mesh.V).cwiseAbs().maxCoeff() < 1e-9);
@@ -100,7 +89,7 @@ TEST_CASE("pose deformer: a knee is never blended with the other leg across the 
 }
 
 TEST_CASE("pose deformer: rigidly bound vertices move by their bone's map exactly", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   const Joints2 posed = folded_arm(fx.joints, 140);
   const PoseDeformation d = deformer.deform(posed, folded_arm_depth());
@@ -130,7 +119,7 @@ TEST_CASE("pose deformer: rigidly bound vertices move by their bone's map exactl
 
 TEST_CASE("pose deformer: a forearm folded across the body overlaps the torso in front",
           "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   for (const double degrees : {120.0, 135.0, 150.0}) {
     INFO("elbow turned by " << degrees << " degrees");
@@ -159,7 +148,7 @@ TEST_CASE("pose deformer: a forearm folded across the body overlaps the torso in
 }
 
 TEST_CASE("pose deformer: random poses never fold a part and rarely fold a joint", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   std::mt19937 rng(20261212);
   int worst = 0;
@@ -180,7 +169,7 @@ TEST_CASE("pose deformer: random poses never fold a part and rarely fold a joint
 }
 
 TEST_CASE("pose deformer: bad input throws", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const test::GridMesh& m = fx.mesh;
   Triangles out_of_range = m.F;
   out_of_range(3, 1) = static_cast<int>(m.V.rows());

@@ -10,23 +10,8 @@
 
 using namespace morphkit;
 
-namespace {
-
-struct Fixture {
-  Joints2 joints = test::calibration_joints();
-  SilhouetteMask mask = render_capsule_silhouette(joints, test::kFrame, test::kFrame);
-  test::GridMesh mesh = test::grid_mesh(mask, 4);
-};
-
-const Fixture& fixture() {
-  static const Fixture f;
-  return f;
-}
-
-}  // namespace
-
 TEST_CASE("skeleton binding: rigid or blended between two bones, weights consistent", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const SkeletonBinding b = bind_skeleton(fx.mesh.V, fx.mesh.F, fx.joints, 0.35);
   const Eigen::Index nv = fx.mesh.V.rows();
   REQUIRE(b.rigid.size() == nv);
@@ -61,7 +46,7 @@ TEST_CASE("skeleton binding: rigid or blended between two bones, weights consist
 }
 
 TEST_CASE("skeleton binding: the middle of a limb is rigid to its bone", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const SkeletonBinding b = bind_skeleton(fx.mesh.V, fx.mesh.F, fx.joints, 0.35);
   for (const char* bone : {"ElbowLeft", "WristRight", "KneeLeft", "AnkleRight"}) {
     const int j = joint_index(bone);
@@ -74,7 +59,7 @@ TEST_CASE("skeleton binding: the middle of a limb is rigid to its bone", "[defor
 }
 
 TEST_CASE("skeleton binding: blend width 0 binds every vertex rigidly", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const SkeletonBinding hard = bind_skeleton(fx.mesh.V, fx.mesh.F, fx.joints, 0.0);
   CHECK((hard.rigid.array() > 0).all());
   CHECK(hard.bone1 == hard.rigid);
@@ -108,7 +93,7 @@ TEST_CASE("skeleton binding: no vertex is blended across the background", "[defo
 }
 
 TEST_CASE("skeleton binding: bad input throws", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   CHECK_THROWS_AS(bind_skeleton(fx.mesh.V, fx.mesh.F, fx.joints, 0.6), InvalidInput);
   CHECK_THROWS_AS(bind_skeleton(fx.mesh.V, fx.mesh.F, fx.joints, -0.1), InvalidInput);
   CHECK_THROWS_AS(bind_skeleton(Points2(0, 2), Triangles(0, 3), fx.joints, 0.3), InvalidInput);
