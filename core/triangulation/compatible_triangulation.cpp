@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/geometry/validate_polygon.h"
 #include "core/triangulation/common_diagonal_splits.h"
 #include "core/triangulation/convex_pair_triangulation.h"
@@ -328,7 +329,7 @@ private:
                                const std::vector<Vec2>& steiner) {
     const int n = static_cast<int>(poly.size());
     auto at = [&](int i) -> const Vec2& { return i < n ? poly[i] : steiner[i - n]; };
-    double m = M_PI;
+    double m = kPi;
     for (const auto& f : t.triangles)
       for (int k = 0; k < 3; ++k)
         m = std::min(m,

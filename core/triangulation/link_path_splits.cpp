@@ -6,6 +6,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/geometry/pi.h"
 #include "core/geometry/polygon_angles.h"
 #include "core/triangulation/chord_clearance.h"
 #include "core/triangulation/link_path.h"
@@ -108,8 +109,8 @@ std::vector<Chord> ranked_chords(const SubPolygonPair& pair) {
     const Vec2 d = poly[w] - poly[v];
     const Vec2 next = poly[(v + 1) % n] - poly[v];
     const Vec2 prev = poly[(v + n - 1) % n] - poly[v];
-    return ccw_angle(next, d) < M_PI - kFlatAngleTolerance &&
-           ccw_angle(d, prev) < M_PI - kFlatAngleTolerance;
+    return ccw_angle(next, d) < kPi - kFlatAngleTolerance &&
+           ccw_angle(d, prev) < kPi - kFlatAngleTolerance;
   };
   auto adjacent = [&](int a, int b) { return (a + 1) % n == b || (b + 1) % n == a; };
   std::vector<Chord> chords;

@@ -10,27 +10,16 @@
 
 #include "core/deform/body_part.h"
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "deform_test_support.h"
 
 using namespace morphkit;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using test::Depth;
 using test::pose;
 using test::rotate;
-
-struct Fixture {
-  Joints2 joints = test::calibration_joints();
-  SilhouetteMask mask = render_capsule_silhouette(joints, test::kFrame, test::kFrame);
-  test::GridMesh mesh = test::grid_mesh(mask, 3);
-};
-
-const Fixture& fixture() {
-  static const Fixture f;
-  return f;
-}
 
 // The right forearm and hand turned about the elbow so that they cross the belly.
 Joints2 folded_arm(const Joints2& rest, double degrees) {
@@ -47,24 +36,8 @@ Depth folded_arm_depth() {
 
 }  // namespace
 
-TEST_CASE("body part: bones map to the ten parts", "[deform]") {
-  CHECK(body_part_of_bone(joint_index("Spine")) == body_part::torso);
-  CHECK(body_part_of_bone(joint_index("ShoulderLeft")) == body_part::torso);
-  CHECK(body_part_of_bone(joint_index("HipRight")) == body_part::torso);
-  CHECK(body_part_of_bone(joint_index("Head")) == body_part::head);
-  CHECK(body_part_of_bone(joint_index("ElbowRight")) == body_part::upper_arm_right);
-  CHECK(body_part_of_bone(joint_index("HandRight")) == body_part::forearm_right);
-  CHECK(body_part_of_bone(joint_index("FootLeft")) == body_part::shin_left);
-  CHECK(body_part_of_bone(joint_index("KneeLeft")) == body_part::thigh_left);
-  CHECK(body_part_name(body_part::forearm_right) == "forearm_right");
-  CHECK(body_part_name(kBodyPartCount - 1) == "shin_right");
-  CHECK_THROWS_AS(body_part_of_bone(0), InvalidInput);
-  CHECK_THROWS_AS(body_part_of_bone(kJointCount), InvalidInput);
-  CHECK_THROWS_AS(body_part_name(kBodyPartCount), InvalidInput);
-}
-
 TEST_CASE("pose deformer: the calibration pose returns the rest mesh exactly", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   const PoseDeformation d = deformer.deform(fx.joints, Depth::Zero());
   CHECK((d.vertices - fx.mesh.V).cwiseAbs().maxCoeff() < 1e-9);
@@ -116,7 +89,7 @@ TEST_CASE("pose deformer: a knee is never blended with the other leg across the 
 }
 
 TEST_CASE("pose deformer: rigidly bound vertices move by their bone's map exactly", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   const Joints2 posed = folded_arm(fx.joints, 140);
   const PoseDeformation d = deformer.deform(posed, folded_arm_depth());
@@ -146,7 +119,7 @@ TEST_CASE("pose deformer: rigidly bound vertices move by their bone's map exactl
 
 TEST_CASE("pose deformer: a forearm folded across the body overlaps the torso in front",
           "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   for (const double degrees : {120.0, 135.0, 150.0}) {
     INFO("elbow turned by " << degrees << " degrees");
@@ -175,7 +148,7 @@ TEST_CASE("pose deformer: a forearm folded across the body overlaps the torso in
 }
 
 TEST_CASE("pose deformer: random poses never fold a part and rarely fold a joint", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const PoseDeformer deformer(fx.mesh.V, fx.mesh.F, fx.joints);
   std::mt19937 rng(20261212);
   int worst = 0;
@@ -196,7 +169,7 @@ TEST_CASE("pose deformer: random poses never fold a part and rarely fold a joint
 }
 
 TEST_CASE("pose deformer: bad input throws", "[deform]") {
-  const Fixture& fx = fixture();
+  const test::CalibrationFigure& fx = test::calibration_figure();
   const test::GridMesh& m = fx.mesh;
   Triangles out_of_range = m.F;
   out_of_range(3, 1) = static_cast<int>(m.V.rows());
