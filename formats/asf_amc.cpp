@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {

@@ -14,7 +14,8 @@
 #include "core/errors.h"
 #include "core/posture/joint_features.h"
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {
@@ -259,7 +260,7 @@ void write_gp_model_binary(std::ostream& out, const PostureModel& model) {
 }
 
 PostureModel read_gp_model_binary(const std::string& path) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   // A regular file streams; stdin, a pipe or a device is read whole first, for its size (and
   // read_text_file() names what is wrong with a path that is no file).
   std::error_code ec;

@@ -12,8 +12,9 @@
 #include <Eigen/Geometry>
 
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
 #include "formats/place_mocap_clip.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {
@@ -141,7 +142,7 @@ Eigen::Matrix3d rotation(const std::string& axis, double degrees) {
 }  // namespace
 
 SkeletonSequence read_bvh_skeletons(const std::string& path, const BvhOptions& o) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   Parser p(name, read_text_file(path));
   p.expect("HIERARCHY");
   p.expect("ROOT");

@@ -11,7 +11,7 @@
 
 #include "core/errors.h"
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/write_file_atomically.h"
 
 namespace morphkit {
 namespace {

@@ -10,7 +10,7 @@
 #include "core/errors.h"
 #include "formats/bgr_png.h"
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/write_file_atomically.h"
 
 namespace morphkit {
 namespace {

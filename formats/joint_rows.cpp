@@ -7,7 +7,8 @@
 
 #include "formats/format_error.h"
 #include "formats/format_number.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
+#include "formats/read_text_file.h"
 #include "formats/skeleton_csv_stream.h"
 
 namespace morphkit {
@@ -31,7 +32,7 @@ std::vector<std::string> fields_of(const std::string& line) {
 }  // namespace
 
 SkeletonSequence read_joint_rows(const std::string& path, const JointRowsLayout& layout) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   std::istringstream in(read_text_file(path));
   const std::size_t n = layout.joints.size(), expected = 1 + 4 * n;
   const auto column_name = [&](std::size_t c) {

@@ -3,8 +3,9 @@
 
 #include <climits>
 
+#include "formats/input_name.h"
 #include "formats/json_checker.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {
@@ -36,7 +37,7 @@ int snapped(const JsonChecker& check, const JsonChecker::Json& entry, const std:
 }  // namespace
 
 std::vector<AnchorPair> read_anchors(const std::string& path, const Points2& P, const Points2& Q) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   const JsonChecker check(name);
   const JsonChecker::Json root = check.parse(read_text_file(path));
   check.object(root, "");

@@ -10,8 +10,8 @@
 #include "core/posture/joint_features.h"
 #include "formats/format_error.h"
 #include "formats/format_number.h"
+#include "formats/input_name.h"
 #include "formats/json_checker.h"
-#include "formats/output_file.h"
 
 namespace morphkit {
 namespace {
@@ -131,7 +131,7 @@ void write_gp_model_json(std::ostream& out, const PostureModel& model) {
 }
 
 PostureModel read_gp_model_json(const std::string& path) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   const JsonChecker check(name);
   std::ifstream file;
   if (path != "-") {

@@ -2,13 +2,14 @@
 #include "formats/json_joint_map.h"
 
 #include "core/posture/skeleton.h"
+#include "formats/input_name.h"
 #include "formats/json_checker.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 
 void read_joint_map_json(const std::string& path, BvhOptions& options) {
-  const JsonChecker check(path == "-" ? "<stdin>" : path);
+  const JsonChecker check(input_name(path));
   const JsonChecker::Json root = check.parse(read_text_file(path));
   check.object(root, "");
   if (check.string(check.member(root, "", "type"), "type") != "joint_map") {

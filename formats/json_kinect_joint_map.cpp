@@ -4,8 +4,9 @@
 #include <algorithm>
 
 #include "core/posture/skeleton.h"
+#include "formats/input_name.h"
 #include "formats/json_checker.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {
@@ -39,7 +40,7 @@ std::pair<std::size_t, std::size_t> find_member(const std::string& text, const s
 
 KinectJointMap read_kinect_joint_map_json(const std::string& path) {
   KinectJointMap map;
-  map.file = path == "-" ? "<stdin>" : path;
+  map.file = input_name(path);
   const std::string text = read_text_file(path, kMaxJointMapBytes);
   const JsonChecker check(map.file);
   const JsonChecker::Json root = check.parse(text);

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "formats/json_warp_controls.h"
 
+#include "formats/input_name.h"
 #include "formats/json_checker.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {
@@ -24,7 +25,7 @@ Points2 read_side(const JsonChecker& check, const JsonChecker::Json& root, const
 }  // namespace
 
 WarpControls read_warp_controls(const std::string& path, WarpControlKind kind) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   const JsonChecker check(name);
   const JsonChecker::Json root = check.parse(read_text_file(path));
   check.object(root, "");

@@ -8,7 +8,8 @@
 
 #include "formats/format_error.h"
 #include "formats/format_number.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
+#include "formats/read_text_file.h"
 #include "formats/skeleton_csv_stream.h"
 
 namespace morphkit {
@@ -25,7 +26,7 @@ constexpr double kTracked = 0.5;  // confidence at or above: tracked
 }  // namespace
 
 SkeletonSequence read_msr_action3d_skeletons(const std::string& path, double rate) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   std::istringstream in(read_text_file(path));
   SkeletonSequence seq;
   Skeleton msr;

@@ -7,7 +7,7 @@
 
 #include "formats/format_error.h"
 #include "formats/obj.h"
-#include "formats/output_file.h"
+#include "formats/write_file_atomically.h"
 
 namespace morphkit {
 

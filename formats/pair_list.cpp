@@ -5,12 +5,13 @@
 #include <sstream>
 
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 
 std::vector<std::pair<std::string, std::string>> read_pair_list(const std::string& path) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   const std::filesystem::path base =
       path == "-" ? std::filesystem::path() : std::filesystem::path(path).parent_path();
   const auto resolve = [&](const std::string& f) {

@@ -4,13 +4,15 @@
 #include "core/errors.h"
 #include "formats/format_error.h"
 #include "formats/image_decoder.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
 #include "formats/png_encoder.h"
+#include "formats/read_text_file.h"
+#include "formats/write_file_atomically.h"
 
 namespace morphkit {
 
 RgbaImage read_rgba_image(const std::string& path) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   const DecodedImage decoded = decode_image(read_text_file(path), name, ImageMode::kNative);
   RgbaImage image;
   image.width = decoded.width, image.height = decoded.height;

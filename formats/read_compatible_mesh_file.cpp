@@ -5,12 +5,13 @@
 
 #include "core/triangulation/check_compatible_mesh.h"
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/input_name.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 
 CompatibleMesh read_compatible_mesh_file(const std::string& path, MeshProvenance* provenance) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = input_name(path);
   std::istringstream in(read_text_file(path, kMaxCompatibleMeshJsonBytes));
   CompatibleMesh mesh = read_compatible_mesh_json(in, name, provenance);
   const MeshValidity validity = check_compatible_mesh(mesh);

@@ -9,8 +9,9 @@
 #include <string>
 
 #include "formats/format_error.h"
+#include "formats/input_name.h"
 #include "formats/json_polygon.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 #include "formats/silhouette.h"
 
 namespace morphkit {
@@ -47,7 +48,7 @@ PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& opti
     if (path != "-") check_file_size(path, kMaxPolygonJsonBytes);
     std::istringstream text(read_text_file(path, kMaxPolygonJsonBytes));
     PolygonInput input;
-    input.polygon = read_polygon_json(text, path == "-" ? "<stdin>" : path);
+    input.polygon = read_polygon_json(text, input_name(path));
     input.kind = "json";
     return input;
   }

@@ -14,7 +14,7 @@
 #include "core/errors.h"
 #include "formats/format_error.h"
 #include "formats/image_decoder.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {

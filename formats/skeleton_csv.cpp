@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "formats/format_error.h"
+#include "formats/input_name.h"
 #include "formats/skeleton_csv_stream.h"
 
 namespace morphkit {
@@ -15,7 +16,7 @@ SkeletonSequence read_skeleton_csv(const std::string& path) {
   SkeletonRow row;
   while (reader.next(&row)) {
     if (seq.frames.size() >= kMaxSkeletonCsvRows) {
-      throw FormatError(path == "-" ? "<stdin>" : path,
+      throw FormatError(input_name(path),
                         "more than " + std::to_string(kMaxSkeletonCsvRows) + " rows");
     }
     seq.frames.push_back(row.frame);

@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "formats/format_error.h"
 #include "formats/format_number.h"
+#include "formats/input_name.h"
 
 namespace morphkit {
 namespace {
@@ -75,7 +76,7 @@ struct SkeletonCsvReader::Impl {
 SkeletonCsvReader::SkeletonCsvReader(const std::string& path, bool allow_nan)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.name = path == "-" ? "<stdin>" : path;
+  m.name = input_name(path);
   m.allow_nan = allow_nan;
   if (path == "-") {
     m.in = &std::cin;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 

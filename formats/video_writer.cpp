@@ -15,7 +15,7 @@
 #include "core/errors.h"
 #include "formats/format_error.h"
 #include "formats/gif_encoder.h"
-#include "formats/output_file.h"
+#include "formats/write_file_atomically.h"
 
 namespace morphkit {
 namespace {

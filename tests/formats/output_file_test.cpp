@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
+#include "formats/write_file_atomically.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>

@@ -4,14 +4,14 @@
 #include <sstream>
 #include <string>
 
+#include "core/errors.h"
 #include "core/refinement/compatible_refinement.h"
 #include "core/triangulation/mesh_quality.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
-#include "formats/output_file.h"
-#include "core/errors.h"
 #include "formats/read_compatible_mesh_file.h"
 #include "formats/report.h"
+#include "formats/write_file_atomically.h"
 #include "tools/common/log.h"
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"

@@ -9,7 +9,7 @@
 #include "core/render/parallel_frames.h"
 #include "formats/contact_sheet.h"
 #include "formats/frame_sequence.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 #include "formats/video_writer.h"
 #include "tools/common/log.h"
 #include "tools/common/progress_bar.h"

@@ -5,10 +5,10 @@
 #include <string>
 
 #include "core/errors.h"
-#include "formats/output_file.h"
 #include "formats/read_gp_model_file.h"
 #include "formats/report.h"
 #include "formats/skeleton_csv_stream.h"
+#include "formats/write_file_atomically.h"
 #include "formats/write_gp_model.h"
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"

@@ -9,9 +9,9 @@
 
 #include "formats/json_posture_evaluation.h"
 #include "formats/line_chart_picture.h"
-#include "formats/output_file.h"
 #include "formats/plausibility_report.h"
 #include "formats/skeleton_csv.h"
+#include "formats/write_file_atomically.h"
 #include "tools/common/input_context.h"
 #include "tools/common/run_tool.h"
 #include "tools/posture-eval/args.h"

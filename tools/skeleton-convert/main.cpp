@@ -4,8 +4,8 @@
 #include <string>
 
 #include "formats/kinect_recording.h"
-#include "formats/output_file.h"
 #include "formats/skeleton_csv.h"
+#include "formats/write_file_atomically.h"
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"
 #include "tools/skeleton-convert/args.h"

@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include <cstddef>
-#include <fstream>
 #include <functional>
 #include <ostream>
 #include <string>
@@ -19,13 +17,5 @@ void write_file_atomically(const std::string& path,
 
 /// Same for content already in memory (JSON text, PNG bytes, glTF buffers).
 void write_bytes_atomically(const std::string& path, const std::string& bytes);
-
-/// Default size limit of read_text_file() (docs/robustness.md); readers pass their own.
-constexpr std::size_t kMaxTextFileBytes = std::size_t{256} << 20;
-
-/// Reads a whole file ("-" = stdin) into a string, refusing it as soon as it passes max_bytes.
-/// @throws FormatError if it is missing, unreadable or over the limit ("file over the size limit
-///   of N MiB").
-std::string read_text_file(const std::string& path, std::size_t max_bytes = kMaxTextFileBytes);
 
 }  // namespace morphkit
