@@ -29,7 +29,10 @@ morphkit_test_executable(core_tests DIRS core LIBS morphkit::core)
 # The image decoder tests write their PNG and JPEG files with libpng and libjpeg-turbo.
 morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core
   morphkit_image_codecs)
-morphkit_test_executable(tools_tests DIRS tools LIBS morphkit_tools_common morphkit::formats morphkit::core)
+# The tool tests parse argument lists with each tool's own code (tools/<tool>/*.cpp, main.cpp aside).
+get_property(tool_libraries GLOBAL PROPERTY MORPHKIT_TOOL_LIBRARIES)
+morphkit_test_executable(tools_tests DIRS tools LIBS ${tool_libraries} morphkit_tools_common
+  morphkit::formats morphkit::core)
 
 # The tools the CLI and workflow tests run (as ${cli_bin}/<tool>): the built ones in <build>/bin,
 # or with -DMORPHKIT_CLI_BIN_DIR=P/bin those of an installed prefix (docs/install.md), so that the

@@ -5,6 +5,7 @@ add_library(morphkit_tools_common STATIC
   mesh_quality_report.cpp
   output_file.cpp
   progress_bar.cpp
+  require_one_dash.cpp
   require_valid_mesh.cpp
   run_tool.cpp
   verbosity_flag.cpp
