@@ -9,7 +9,9 @@
 namespace morphkit {
 
 /// The caller's data violates a documented precondition (bad polygon, anchors out of order, ...).
-/// Tools map it to exit code 3 when it concerns an input file, 1 otherwise.
+/// Tools map it to exit code 3 (bad input), always: what core/ receives comes from the input
+/// files, or from an argument that does not fit them (a --start-triangle past the mesh's last
+/// triangle). An argument that is wrong on its own is refused by the parser first (exit code 2).
 class InvalidInput : public std::invalid_argument {
 public:
   explicit InvalidInput(const std::string& what) : std::invalid_argument(what) {}

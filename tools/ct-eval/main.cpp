@@ -8,10 +8,12 @@
 #include "core/triangulation/mesh_evaluation.h"
 #include "core/triangulation/modulus_angle_bound.h"
 #include "formats/histogram_picture.h"
+#include "formats/input_name.h"
 #include "formats/json_mesh_evaluation.h"
 #include "formats/mesh_picture.h"
 #include "formats/read_compatible_mesh_file.h"
 #include "formats/write_file_atomically.h"
+#include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"
 #include "tools/ct-eval/args.h"
@@ -25,13 +27,10 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh mesh = read_compatible_mesh_file(a.input, &provenance);
+  const std::string name = input_name(a.input);
   MeshEvaluation e = evaluate_mesh(mesh, a.evaluation);
   if (a.modulus_bound) {
-    try {
-      e.modulus_bound = modulus_angle_bound(mesh);
-    } catch (const InvalidInput& x) {
-      throw InvalidInput((a.input == "-" ? std::string("<stdin>") : a.input) + ": " + x.what());
-    }
+    e.modulus_bound = with_input_context(name, [&] { return modulus_angle_bound(mesh); });
     const ModulusAngleBound& b = *e.modulus_bound;
     log.info("modulus bound: K >= " + std::to_string(b.distortion) + " (input vertices " +
              std::to_string(b.vertices[0]) + " " + std::to_string(b.vertices[1]) + " " +
@@ -47,7 +46,7 @@ int run(const Args& a) {
   }
   const std::vector<std::string> failed = failed_requirements(requirements, metrics);
   std::ostringstream json;
-  write_mesh_evaluation_json(json, e, a.input == "-" ? "<stdin>" : a.input, a.per_triangle);
+  write_mesh_evaluation_json(json, e, name, a.per_triangle);
   log.info(std::to_string(e.vertices) + " vertices (" + std::to_string(e.steiner_points) +
            " Steiner), " + std::to_string(e.triangles) + " triangles; min angle " +
            std::to_string(e.source.angles.min_angle) + " / " +

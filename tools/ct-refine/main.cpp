@@ -7,11 +7,13 @@
 #include "core/errors.h"
 #include "core/refinement/compatible_refinement.h"
 #include "core/triangulation/mesh_quality.h"
+#include "formats/input_name.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
 #include "formats/read_compatible_mesh_file.h"
 #include "formats/report.h"
 #include "formats/write_file_atomically.h"
+#include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
@@ -41,7 +43,6 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
   report.set("input.triangles", before.triangles);
   report.set("input.source.min_angle", before.source.min_angle);
   report.set("input.target.min_angle", before.target.min_angle);
-  report.set("valid", true);
   set_mesh_quality(report, mesh_quality(r.mesh));
   report.set("source.corner_limit", r.corner_limit[0]);
   report.set("source.target_angle", r.target_angle[0]);
@@ -69,9 +70,10 @@ int run(Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance);
+  const std::string name = input_name(a.input);
   if (!input.layers.empty()) {
     // Refinement changes the triangles, so per-triangle depth and parts would no longer apply.
-    throw InvalidInput((a.input == "-" ? std::string("<stdin>") : a.input) +
+    throw InvalidInput(name +
                        ": a layered (posed) mesh cannot be refined; run ct-refine before pose-deform");
   }
   const MeshQuality before = mesh_quality(input);
@@ -82,7 +84,8 @@ int run(Args& a) {
   ProgressBar bar(log, "refining");
   a.refine.progress = bar.callback();
   const auto start = std::chrono::steady_clock::now();
-  const CompatibleRefinementResult r = refine_compatible_mesh(input, a.refine);
+  const CompatibleRefinementResult r =
+      with_input_context(name, [&] { return refine_compatible_mesh(input, a.refine); });
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   bar.finish();
 

@@ -62,7 +62,6 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
   r.set("correspondence.vertices", static_cast<int>(c.source.rows()));
   r.set("correspondence.target_reversed", c.target_reversed);
   if (c.method == "automatic") r.set("correspondence.target_shift", c.target_shift);
-  r.set("valid", true);
   set_mesh_quality(r, mesh_quality(mesh));
   r.set("stats.common_diagonal_splits", stats.common_diagonal_splits);
   r.set("stats.link_path_splits", stats.link_path_splits);

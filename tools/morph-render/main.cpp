@@ -1,19 +1,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // morph-render: textured morph frames to PNG sequences, contact sheets and video
 // (docs/man/morph-render.md).
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "core/render/coverage_canvas.h"
 #include "core/render/parallel_frames.h"
-#include "formats/contact_sheet.h"
+#include "formats/format_error.h"
 #include "formats/frame_sequence.h"
+#include "formats/input_name.h"
+#include "formats/json_morph_frames.h"
+#include "formats/png_image.h"
 #include "formats/read_text_file.h"
 #include "formats/video_writer.h"
+#include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/run_tool.h"
+#include "tools/morph-render/args.h"
+#include "tools/morph-render/format_value.h"
+#include "tools/morph-render/mesh_contact_sheet.h"
 #include "tools/morph-render/render_setup.h"
 #include "tools/morph-render/warp_run.h"
 
@@ -22,34 +32,10 @@ namespace {
 
 constexpr const char* kTool = "morph-render";
 
-RgbaImage contact_sheet(const Args& a, const Setup& s, const MorphFrames& m) {
-  const int n = static_cast<int>(m.frames.size()), k = std::min(a.sheet_frames, n);
-  RenderOptions cell = s.options;
-  cell.width = a.sheet_cell;
-  cell.height = std::max(
-      1, static_cast<int>(std::lround(1.0 * a.sheet_cell * cell.height / s.options.width)));
-  const MorphRenderer renderer(m.triangles, m.source, m.target, m.layers, cell);
-  std::vector<RgbaImage> cells;
-  std::vector<std::string> captions;
-  for (int j = 0; j < k; ++j) {
-    const std::size_t i =
-        k == 1 ? 0 : static_cast<std::size_t>(std::lround(j * (n - 1.0) / (k - 1)));
-    cells.push_back(renderer.render(m.frames[i].vertices, m.frames[i].t, m.frames[i].rotations));
-    captions.push_back(format("t = %.3g", m.frames[i].t));
-  }
-  const int columns = a.sheet_columns ? a.sheet_columns : static_cast<int>(std::ceil(std::sqrt(k)));
-  const int sheet_width = std::min(columns, k) * (a.sheet_cell + 4) + 4;
-  RgbaImage sheet = make_contact_sheet(
-      cells, captions, columns, cell.opaque ? cell.background : Rgba8{255, 255, 255, 255},
-      s.legend_title.empty() ? 0 : colour_legend_height(sheet_width), a.sheet_title);
-  s.legend(sheet);
-  return sheet;
-}
-
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   if (!a.warp.empty()) return run_warp(a, log);
-  const std::string name = a.frames == "-" ? "<stdin>" : a.frames;
+  const std::string name = input_name(a.frames);
   std::istringstream text(read_text_file(a.frames, kMaxMorphFramesJsonBytes));
   const MorphFrames m = read_morph_frames_json(text, name);
   if (m.frames.empty()) throw FormatError(name, "frames: no frame to render");
@@ -84,11 +70,11 @@ int run(const Args& a) {
   }
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   log.detail("rendered " + std::to_string(n) + " frames of " + std::to_string(o.width) + "x" +
-             std::to_string(o.height) + " in " + format("%.3f", seconds.count()) + " s (" +
-             format("%.1f", n / std::max(seconds.count(), 1e-9)) + " frames/s, " +
+             std::to_string(o.height) + " in " + format_value("%.3f", seconds.count()) + " s (" +
+             format_value("%.1f", n / std::max(seconds.count(), 1e-9)) + " frames/s, " +
              std::to_string(a.threads) + " threads" + (sequence ? ", PNG encoded)" : ")"));
   // Frames go last, all at once: a failure before leaves no sequence that looks complete.
-  if (!a.sheet.empty()) write_png(a.sheet, contact_sheet(a, s, m), a.png_level);
+  if (!a.sheet.empty()) write_png(a.sheet, mesh_contact_sheet(a, s, m), a.png_level);
   if (!video.empty()) {
     write_video(a.video, video, a.fps, o.opaque ? o.background : Rgba8{255, 255, 255, 255});
   }

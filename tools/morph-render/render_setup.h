@@ -2,128 +2,29 @@
 #pragma once
 /// @file
 /// morph-render: from the parsed command line and the frames to the renderer's options (textures,
-/// picture size, view box, colour scale and its legend). Header-only: tools/<tool>/ builds one
-/// translation unit, main.cpp.
-#include <cmath>
-#include <cstdio>
+/// picture size, view box, colour scale and its legend).
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "core/render/image_covers_mesh.h"
-#include "formats/colour_legend.h"
-#include "formats/format_error.h"
+#include "core/render/morph_renderer.h"
 #include "formats/json_morph_frames.h"
-#include "formats/png_image.h"
-#include "tools/common/input_context.h"
 #include "tools/morph-render/args.h"
 
 namespace morphkit::tools::morph_render {
 
-inline std::string format(const char* f, double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, f, v);
-  return text;
-}
-
+/// What the mesh path renders with: the options and the textures and legend they refer to.
 struct Setup {
   std::unique_ptr<RgbaImage> source, target;  ///< textures (null when not given)
   RenderOptions options;                      ///< refers to source and target
   std::string legend_lo, legend_hi, legend_title;
   /// Draws the colour bar of --color-by (unless --no-legend) onto `image`.
-  void legend(RgbaImage& image) const {
-    if (options.fill != Fill::color_by || legend_title.empty()) return;
-    draw_colour_legend(
-        image,
-        options.color_by == ColorBy::rotation ? ColorScale::diverging : ColorScale::sequential,
-        legend_lo, legend_hi, legend_title);
-  }
+  void legend(RgbaImage& image) const;
 };
 
-/// Loads a texture and its scale onto the mesh's pixel frame (`frame` "WxH", "" = the image's
-/// own size). @throws FormatError naming the file if it misses a vertex of `mesh`.
-inline std::unique_ptr<RgbaImage> load_texture(const std::string& path, const std::string& frame,
-                                               const Points2& mesh, double& sx, double& sy) {
-  if (path.empty()) return nullptr;
-  auto image = std::make_unique<RgbaImage>(read_rgba_image(path));
-  const std::vector<int> f =
-      frame.empty() ? std::vector<int>{image->width, image->height} : parse_size(frame);
-  sx = static_cast<double>(image->width) / f[0], sy = static_cast<double>(image->height) / f[1];
-  const int i = first_vertex_outside_image(mesh, image->width, image->height, sx, sy);
-  if (i >= 0) {
-    throw FormatError(path, std::to_string(image->width) + "x" + std::to_string(image->height) +
-                                " image does not cover the mesh: vertex " + std::to_string(i) +
-                                " at (" + format("%g", mesh(i, 0)) + ", " +
-                                format("%g", mesh(i, 1)) +
-                                ") is outside it (hint: "
-                                "--image-frame WxH scales an image onto the silhouette's frame)");
-  }
-  return image;
-}
-
-/// The value range of --color-by over every frame: rotation symmetric about 0, distortion from 1.
-inline void colour_range(Setup& s, const MorphFrames& m, const std::string& name) {
-  RenderOptions& o = s.options;
-  double lo = o.color_by == ColorBy::distortion ? 1 : HUGE_VAL, hi = -HUGE_VAL;
-  for (std::size_t i = 0; i < m.frames.size(); ++i) {
-    const Eigen::VectorXd v = with_input_context(name + ": frames[" + std::to_string(i) + "]", [&] {
-      return triangle_values(o.color_by, m.source, m.frames[i].vertices, m.triangles,
-                             m.frames[i].rotations, m.layers);
-    });
-    const bool symmetric = o.color_by == ColorBy::rotation;
-    for (double x : v) {
-      if (std::isnan(x)) continue;
-      lo = std::min(lo, symmetric ? -std::abs(x) : x),
-      hi = std::max(hi, symmetric ? std::abs(x) : x);
-    }
-  }
-  if (!(lo <= hi)) lo = hi = 0;
-  o.value_lo = lo, o.value_hi = hi;
-  const bool degrees = o.color_by == ColorBy::rotation;
-  s.legend_lo = format("%.3g", degrees ? lo * 180 / M_PI : lo) + (degrees ? " deg" : "");
-  s.legend_hi = format("%.3g", degrees ? hi * 180 / M_PI : hi) + (degrees ? " deg" : "");
-}
-
+/// The options of --color-by, --size, --view, the textures and the legend, for the frames `m`
+/// read from `name`.
 /// @throws FormatError, InvalidInput for bad textures or frames; CLI::ValidationError (usage)
 ///   for --view image without an image frame.
-inline Setup make_setup(const Args& a, const MorphFrames& m, const std::string& name) {
-  Setup s;
-  RenderOptions& o = s.options = a.render;
-  s.source =
-      load_texture(a.source_image, a.image_frame, m.source, o.source_scale_x, o.source_scale_y);
-  s.target =
-      load_texture(a.target_image, a.image_frame, m.target, o.target_scale_x, o.target_scale_y);
-  o.source_image = s.source.get(), o.target_image = s.target.get();
-  o.fill = s.source || s.target ? Fill::texture : a.color_by.empty() ? Fill::flat : Fill::color_by;
-  const RgbaImage* first = s.source ? s.source.get() : s.target.get();
-  const std::vector<int> frame = !a.image_frame.empty() ? parse_size(a.image_frame)
-                                 : first ? std::vector<int>{first->width, first->height}
-                                         : std::vector<int>{};
-  if (a.view == "image" && frame.empty()) {
-    throw CLI::ValidationError("--view", "'image' needs --image-frame or a texture");
-  }
-  const std::vector<int> size = !a.size.empty()     ? parse_size(a.size)
-                                : a.view == "image" ? frame
-                                                    : std::vector<int>{512, 512};
-  o.width = size[0], o.height = size[1];
-  if (a.view == "image") o.view = {-0.5, -0.5, frame[0] - 0.5, frame[1] - 0.5};
-  if (a.view.empty()) {
-    std::vector<const Points2*> all;
-    for (const MorphFrame& f : m.frames) all.push_back(&f.vertices);
-    o.view = fit_view_box(all, o.width, o.height, a.margin);
-  }
-  if (o.fill == Fill::color_by) {
-    o.color_by = a.color_by == "rotation"     ? ColorBy::rotation
-                 : a.color_by == "distortion" ? ColorBy::distortion
-                 : a.color_by == "part"       ? ColorBy::part
-                                              : ColorBy::depth;
-    colour_range(s, m, name);
-    // Parts are categories: their colours are listed in docs/man/morph-render.md, not on a bar.
-    if (!a.no_legend && o.color_by != ColorBy::part) {
-      s.legend_title = o.color_by == ColorBy::distortion ? "distortion sigma1/sigma2" : a.color_by;
-    }
-  }
-  return s;
-}
+Setup make_setup(const Args& a, const MorphFrames& m, const std::string& name);
 
 }  // namespace morphkit::tools::morph_render

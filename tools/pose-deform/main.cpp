@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // pose-deform: deforms the calibration shape of a compatible mesh into a posture, with a depth
 // and a body part per triangle (thesis ch. 6; docs/man/pose-deform.md).
-#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "core/deform/body_part.h"
 #include "core/errors.h"
 #include "formats/format_error.h"
+#include "formats/input_name.h"
 #include "formats/json_calibration_skeleton.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/read_compatible_mesh_file.h"
+#include "formats/read_text_file.h"
 #include "formats/report.h"
 #include "formats/skeleton_csv.h"
 #include "formats/write_file_atomically.h"
@@ -24,8 +25,6 @@ namespace morphkit::tools::pose_deform {
 namespace {
 
 constexpr const char* kTool = "pose-deform";
-
-std::string shown(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
 // The row of `posture` whose frame number is `frame` (-1: the first row).
 Skeleton pick_frame(const SkeletonSequence& s, long long frame, const std::string& file) {
@@ -51,13 +50,15 @@ void require_inside(const Joints2& joints, int width, int height, const std::str
   }
 }
 
-JointCamera camera(const Args& a, const CalibrationSkeleton& calibration) {
+// `skeleton` names the calibration file in messages.
+JointCamera camera(const Args& a, const CalibrationSkeleton& calibration,
+                   const std::string& skeleton) {
   const CameraModel model = a.camera == "pinhole" ? CameraModel::pinhole : CameraModel::orthographic;
   if (a.scale > 0) return JointCamera{model, a.scale, {a.offset[0], a.offset[1]}};
   if (!calibration.has_posture) {
-    throw FormatError(a.skeleton, "no \"posture\" to fit the camera from (give --scale and --offset)");
+    throw FormatError(skeleton, "no \"posture\" to fit the camera from (give --scale and --offset)");
   }
-  return with_input_context(a.skeleton, [&] {
+  return with_input_context(skeleton, [&] {
     return fit_joint_camera(calibration.posture, calibration.joints, model, a.focal);
   });
 }
@@ -66,31 +67,31 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance);
-  if (!mesh.layers.empty()) throw FormatError(shown(a.mesh), "the mesh is already posed (it has layers)");
-  if (a.skeleton.empty()) {
-    throw FormatError(shown(a.mesh), "no calibration skeleton for the source shape (give --skeleton FILE)");
+  if (!mesh.layers.empty()) {
+    throw FormatError(input_name(a.mesh), "the mesh is already posed (it has layers)");
   }
-  std::ifstream skeleton_in(a.skeleton, std::ios::binary);
-  const CalibrationSkeleton calibration = read_calibration_skeleton_json(skeleton_in, a.skeleton);
+  const std::string skeleton = input_name(a.skeleton), posture = input_name(a.posture);
+  std::istringstream skeleton_in(read_text_file(a.skeleton, kMaxCalibrationSkeletonJsonBytes));
+  const CalibrationSkeleton calibration = read_calibration_skeleton_json(skeleton_in, skeleton);
   int width = provenance.source_image_width, height = provenance.source_image_height;
   if (calibration.image_width > 0) {
     if (width > 0 && (width != calibration.image_width || height != calibration.image_height)) {
-      throw FormatError(a.skeleton, "image_size " + std::to_string(calibration.image_width) + "x" +
+      throw FormatError(skeleton, "image_size " + std::to_string(calibration.image_width) + "x" +
                                         std::to_string(calibration.image_height) +
                                         " differs from the mesh's source image " +
                                         std::to_string(width) + "x" + std::to_string(height));
     }
     width = calibration.image_width, height = calibration.image_height;
   }
-  require_inside(calibration.joints, width, height, a.skeleton);
-  const PoseDeformer deformer = with_input_context(a.skeleton, [&] {
+  require_inside(calibration.joints, width, height, skeleton);
+  const PoseDeformer deformer = with_input_context(skeleton, [&] {
     return PoseDeformer(mesh.source, mesh.triangles, calibration.joints, a.deform);
   }, "the skeleton does not match the mesh's source shape");
 
-  const Skeleton pose = pick_frame(read_skeleton_csv(a.posture), a.frame, shown(a.posture));
-  const JointCamera cam = camera(a, calibration);
-  const Joints2 posed = with_input_context(shown(a.posture), [&] { return cam.project(pose); });
-  require_inside(posed, width, height, shown(a.posture) + ": the posture seen by the camera");
+  const Skeleton pose = pick_frame(read_skeleton_csv(a.posture), a.frame, posture);
+  const JointCamera cam = camera(a, calibration, skeleton);
+  const Joints2 posed = with_input_context(posture, [&] { return cam.project(pose); });
+  require_inside(posed, width, height, posture + ": the posture seen by the camera");
   const PoseDeformation d = deformer.deform(posed, -pose.col(2));  // nearer (smaller z) in front
   log.info("camera scale " + std::to_string(cam.scale) + ", offset (" +
            std::to_string(cam.offset.x()) + ", " + std::to_string(cam.offset.y()) + "); " +

@@ -4,12 +4,12 @@
 #include <sstream>
 #include <string>
 
-#include "core/errors.h"
 #include "formats/read_gp_model_file.h"
 #include "formats/report.h"
 #include "formats/skeleton_csv_stream.h"
 #include "formats/write_file_atomically.h"
 #include "formats/write_gp_model.h"
+#include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"
 #include "tools/posture-correct/args.h"
@@ -56,13 +56,9 @@ int run(const Args& a) {
     SkeletonCsvWriter writer(out, false, a.with_reliability, /*flush_rows=*/true);
     SkeletonRow row;
     while (reader.next(&row)) {
-      CorrectedFrame c;
-      try {
-        c = corrector.correct(row.skeleton, row.states);
-      } catch (const InvalidInput& e) {
-        throw InvalidInput(reader.name() + ": line " + std::to_string(reader.line()) + ": " +
-                           e.what());
-      }
+      const CorrectedFrame c =
+          with_input_context(reader.name() + ": line " + std::to_string(reader.line()),
+                             [&] { return corrector.correct(row.skeleton, row.states); });
       row.skeleton = c.skeleton;
       row.reliability = c.reliability;
       writer.write(row);
