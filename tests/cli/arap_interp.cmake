@@ -102,8 +102,6 @@ foreach(bad flipped degenerate mismatched malformed)
 endforeach()
 cli_test(${ai} "missing mesh file" RC 3 OUT_EMPTY
   ARGS ${A}/no_such_mesh.json -o @OUT@/frames.json STDERR_REGEX "no_such_mesh\\.json")
-cli_test(${ai} "t outside [0, 1]" RC 3 OUT_EMPTY
-  ARGS ${A}/square_fan.json --times 0,1.5 -o @OUT@/frames.json STDERR_REGEX "outside \\[0, 1\\]")
 cli_test(${ai} "--start-triangle out of range" RC 3 OUT_EMPTY
   ARGS ${A}/square_fan.json --start-triangle 99 -o @OUT@/frames.json STDERR_REGEX "start triangle")
 cli_test(${ai} "--anchor out of range" RC 3 OUT_EMPTY
@@ -114,6 +112,9 @@ cli_test(${ai} "usage: unknown --rotation" RC 2 ARGS ${A}/square_fan.json --rota
 cli_test(${ai} "usage: --frames and --times together" RC 2
   ARGS ${A}/square_fan.json --frames 3 --times 0,1)
 cli_test(${ai} "usage: --frames below 2" RC 2 ARGS ${A}/square_fan.json --frames 1)
+cli_test(${ai} "usage: a time outside [0, 1]" RC 2 OUT_EMPTY
+  ARGS ${A}/square_fan.json --times 0,1.5 -o @OUT@/frames.json
+  STDERR_REGEX "--times: '1\\.5' is not a time in \\[0, 1\\]")
 cli_test(${ai} "usage: --anchor neither centroid nor an index" RC 2
   ARGS ${A}/square_fan.json --anchor middle)
 

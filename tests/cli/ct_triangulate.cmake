@@ -24,7 +24,8 @@ cli_test(${ct} "clockwise input"
 cli_test(${ct} "non-convex pair, reflex vertices apart"
   ARGS ${P}/l_shape.json ${P}/notched.json -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json --input-vertices 6 --source ${P}/l_shape.json
-  CHECK2 report @OUT@/report.json "correspondence.method=\"identity\"" valid=true)
+  CHECK2 report @OUT@/report.json "correspondence.method=\"identity\"" vertices
+  CHECK3 sh -c "! grep -q '\"valid\"' @OUT@/report.json")
 cli_test(${ct} "comb vs star, with --check"
   ARGS ${P}/comb.json ${P}/star.json --check -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json --input-vertices 12 --source ${P}/comb.json --target ${P}/star.json
@@ -64,7 +65,7 @@ cli_test(${ct} "anchors"
 cli_test(${ct} "silhouette images (PGM)"
   ARGS ${S}/blob.pgm ${S}/cross.pgm -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json
-  CHECK2 report @OUT@/report.json valid=true)
+  CHECK2 report @OUT@/report.json triangles)
 cli_test(${ct} "silhouette images (PNG) with every output"
   ARGS ${S}/human.png ${S}/airplane.png --vertices 64 -o @OUT@/mesh.json --obj @OUT@/m
        --report @OUT@/report.json --picture @OUT@/meshes.png

@@ -24,6 +24,13 @@ cli_test(${pd} "the calibration posture itself is the identity"
 cli_test(${pd} "posture from stdin to stdout" STDIN ${P}/reach.csv
   ARGS ${P}/mesh.json --skeleton ${P}/calibration.json --frame 45 STDOUT nonempty
   CHECK1 mesh @STDOUT@)
+cli_test(${pd} "calibration skeleton from stdin" STDIN ${P}/calibration.json
+  ARGS ${P}/mesh.json --skeleton - --posture ${P}/reach.csv --frame 60 -o @OUT@/posed.json
+  CHECK1 mesh @OUT@/posed.json)
+cli_test(${pd} "a bad calibration skeleton from stdin is named <stdin>" RC 3
+  STDIN ${P}/bad_skeleton_missing_joint.json
+  ARGS ${P}/mesh.json --skeleton - --posture ${P}/reach.csv -o @OUT@/posed.json
+  STDERR_REGEX "<stdin>: joints\\.Head: missing")
 cli_test(${pd} "given camera instead of a fitted one"
   ARGS ${P}/mesh.json --skeleton ${P}/skeleton_no_posture.json --posture ${P}/reach.csv
        --scale 120.6 --offset 127.5,102.8 --frame 60 -o @OUT@/posed.json
@@ -40,9 +47,6 @@ cli_test(${pd} "deterministic: identical bytes on a second run" ARGS ${ok} --fra
   REPEAT @STDOUT@)
 
 # --- bad input: exit 3, one line naming the file and the problem, no output
-cli_test(${pd} "no calibration skeleton" RC 3 OUT_EMPTY
-  ARGS ${P}/mesh.json --posture ${P}/reach.csv -o @OUT@/posed.json
-  STDERR_REGEX "mesh\\.json: no calibration skeleton")
 cli_test(${pd} "skeleton that does not match the mesh" RC 3 OUT_EMPTY
   ARGS ${P}/mesh.json --skeleton ${P}/bad_skeleton_off_body.json --posture ${P}/reach.csv
        -o @OUT@/posed.json
@@ -82,6 +86,10 @@ cli_test(${pd} "usage: --scale without --offset" RC 2 ARGS ${ok} --scale 100)
 cli_test(${pd} "usage: --focal without pinhole" RC 2 ARGS ${ok} --focal 500)
 cli_test(${pd} "usage: both inputs on stdin" RC 2
   ARGS - --skeleton ${P}/calibration.json --posture -)
+cli_test(${pd} "usage: no calibration skeleton" RC 2 OUT_EMPTY
+  ARGS ${P}/mesh.json --posture ${P}/reach.csv -o @OUT@/posed.json STDERR_REGEX "--skeleton")
+cli_test(${pd} "usage: --skeleton from stdin with the posture on stdin too" RC 2
+  ARGS ${P}/mesh.json --skeleton - STDERR_REGEX "at most one of them can be - \\(stdin\\)")
 
 # --- the chain: pose-deform | arap-interp | morph-render, depth carried into the frames
 if(TARGET arap-interp AND TARGET morph-render)

@@ -12,11 +12,21 @@ namespace {
 using morphkit::tools::arap_interp::add_args;
 using morphkit::tools::arap_interp::Args;
 using morphkit::tools::arap_interp::Ease;
+using morphkit::tools::arap_interp::frame_times;
+using morphkit::tools::arap_interp::interpolation_method_name;
+using morphkit::tools::arap_interp::rotation_method_name;
 
 const std::string kMesh = MORPHKIT_TESTDATA_DIR "/arap-interp/square_fan.json";
 
 Args parse(std::vector<std::string> args) {
   return morphkit::test::parse_tool_args<Args>("arap-interp", std::move(args), add_args);
+}
+
+// "" when `arap-interp args...` is a usage error (exit 2, one stderr line) that says `says`.
+std::string usage(std::vector<std::string> args, const std::string& says) {
+  using namespace morphkit::test;
+  return usage_error_problem(run_tool_args<Args>("arap-interp", std::move(args), add_args),
+                             "arap-interp", says);
 }
 
 }  // namespace
@@ -58,4 +68,42 @@ TEST_CASE("arap-interp args: usage errors") {
   CHECK_THROWS_AS(parse({kMesh, "--anchor", "middle"}), CLI::ParseError);
   CHECK_THROWS_AS(parse({kMesh, "--frames", "1"}), CLI::ParseError);
   CHECK_THROWS_AS(parse({kMesh, "--report", "-", "--gltf", "-"}), CLI::ParseError);
+}
+
+TEST_CASE("arap-interp args: usage errors exit 2 with one line naming the option") {
+  CHECK(usage({kMesh, "--rotation", "spin"}, "--rotation") == "");
+  CHECK(usage({kMesh, "--frames", "1"}, "--frames") == "");
+  CHECK(usage({kMesh, "--frames", "3", "--times", "0,1"}, "--times") == "");
+  CHECK(usage({kMesh, "--report", "-", "--gltf", "-"}, "at most one of them can be - (stdout)") ==
+        "");
+  CHECK(morphkit::test::run_tool_args<Args>("arap-interp", {kMesh}, add_args).code ==
+        morphkit::test::kParsed);
+}
+
+// Regression: --times 1.5 was refused after parsing, with exit code 3, while --frames 1 exits 2.
+TEST_CASE("arap-interp args: a time outside [0, 1] is a usage error, exit 2") {
+  for (const char* times : {"0,1.5", "-0.25", "nan", "0,inf", "0,x", "0.5x"}) {
+    INFO(times);
+    CHECK(usage({kMesh, "--times", times}, "--times") == "");
+  }
+  CHECK(parse({kMesh, "--times", "0,1e-3,1"}).times == std::vector<double>{0, 1e-3, 1});
+}
+
+TEST_CASE("arap-interp args: frame times, evenly spaced or eased") {
+  CHECK(frame_times(parse({kMesh, "--frames", "5"})) == std::vector<double>{0, 0.25, 0.5, 0.75, 1});
+  CHECK(frame_times(parse({kMesh, "--times", "1,0"})) == std::vector<double>{1, 0});
+  const std::vector<double> eased = frame_times(parse({kMesh, "--frames", "3", "--ease", "smoothstep"}));
+  CHECK(eased == std::vector<double>{0, 0.5, 1});  // 3 t^2 - 2 t^3 fixes 0, 1/2 and 1
+  const std::vector<double> quarter =
+      frame_times(parse({kMesh, "--times", "0.25", "--ease", "smoothstep"}));
+  CHECK(quarter == std::vector<double>{0.25 * 0.25 * (3 - 2 * 0.25)});
+}
+
+TEST_CASE("arap-interp args: the report names each method as the command line spells it") {
+  for (const std::string name : {"naive", "propagate", "bfs"}) {
+    CHECK(rotation_method_name(parse({kMesh, "--rotation", name}).arap.rotation.method) == name);
+  }
+  for (const std::string name : {"arap", "linear"}) {
+    CHECK(interpolation_method_name(parse({kMesh, "--method", name}).arap.method) == name);
+  }
 }

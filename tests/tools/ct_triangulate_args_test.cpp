@@ -21,6 +21,13 @@ Args parse(std::vector<std::string> args) {
   return morphkit::test::parse_tool_args<Args>("ct-triangulate", std::move(args), add_args);
 }
 
+// "" when `ct-triangulate args...` is a usage error (exit 2, one stderr line) that says `says`.
+std::string usage(std::vector<std::string> args, const std::string& says) {
+  using namespace morphkit::test;
+  return usage_error_problem(run_tool_args<Args>("ct-triangulate", std::move(args), add_args),
+                             "ct-triangulate", says);
+}
+
 }  // namespace
 
 TEST_CASE("ct-triangulate args: defaults match the library defaults") {
@@ -66,4 +73,12 @@ TEST_CASE("ct-triangulate args: ranges are usage errors") {
 
 TEST_CASE("ct-triangulate args: a missing input file is an input error") {
   CHECK_THROWS_AS(parse({kSquare, "/no/such/file.json"}), morphkit::FormatError);
+}
+
+TEST_CASE("ct-triangulate args: usage errors exit 2 with one line naming the options") {
+  CHECK(usage({"-", "-"}, "SOURCE, TARGET, --anchors: at most one of them can be - (stdin)") == "");
+  CHECK(usage({kSquare, "-", "--anchors", "-"}, "(stdin)") == "");
+  CHECK(usage({kSquare, kQuad, "--report", "-"}, "-o, --report, --picture: at most one") == "");
+  CHECK(usage({kSquare, kQuad, "--match", "nearest"}, "--match") == "");
+  CHECK(usage({kSquare}, "TARGET") == "");
 }

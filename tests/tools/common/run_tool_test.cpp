@@ -19,30 +19,13 @@
 
 namespace {
 
-using morphkit::test::ToolArgv;
-using morphkit::tools::run_tool;
+using Captured = morphkit::test::ToolRun;
 
 // Runs run_tool("t", ...) with stdout and stderr captured.
-struct Captured {
-  int code = -1;
-  std::string out, err;
-};
-
 Captured capture(
     std::vector<std::string> args, const std::function<int()>& run,
     const std::function<void(CLI::App&)>& setup = [](CLI::App&) {}) {
-  args.insert(args.begin(), "t");
-  ToolArgv argv(args);
-  std::ostringstream out, err;
-  std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* old_err = std::cerr.rdbuf(err.rdbuf());
-  Captured c;
-  c.code = run_tool("t", "A test tool", argv.argc(), argv.argv(), setup, run);
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  c.out = out.str();
-  c.err = err.str();
-  return c;
+  return morphkit::test::run_captured("t", std::move(args), setup, run);
 }
 
 template <class E, class... A>
