@@ -35,9 +35,12 @@ Rgba8 colormap(ColorScale scale, double s) {
     const long i = std::lround(std::max(0.0, s)) % 10;
     return {kTableau[i][0], kTableau[i][1], kTableau[i][2], 255};
   }
+  // Light grey at 0, not white: an unrotated shape stays visible on a white sheet.
+  constexpr double kNeutral = 210, kFaded = 255 * 0.15;
   const double a = std::clamp(std::abs(s), 0.0, 1.0);
-  const std::uint8_t fade = channel(255 * (1 - 0.85 * a));
-  return s >= 0 ? Rgba8{255, fade, fade, 255} : Rgba8{fade, fade, 255, 255};
+  const std::uint8_t full = channel(kNeutral + (255 - kNeutral) * a);
+  const std::uint8_t fade = channel(kNeutral + (kFaded - kNeutral) * a);
+  return s >= 0 ? Rgba8{full, fade, fade, 255} : Rgba8{fade, fade, full, 255};
 }
 
 }  // namespace morphkit
