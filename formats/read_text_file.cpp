@@ -26,8 +26,8 @@ std::string read_bounded(std::istream& in, const std::string& name, std::size_t 
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     if (text.size() + static_cast<std::size_t>(in.gcount()) > max_bytes) {
-      throw FormatError(name, "file over the size limit of " + std::to_string(max_bytes >> 20) +
-                                  " MiB");
+      throw FormatError(name,
+                        "file over the size limit of " + std::to_string(max_bytes >> 20) + " MiB");
     }
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
   }

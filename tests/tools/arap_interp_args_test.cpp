@@ -92,7 +92,8 @@ TEST_CASE("arap-interp args: a time outside [0, 1] is a usage error, exit 2") {
 TEST_CASE("arap-interp args: frame times, evenly spaced or eased") {
   CHECK(frame_times(parse({kMesh, "--frames", "5"})) == std::vector<double>{0, 0.25, 0.5, 0.75, 1});
   CHECK(frame_times(parse({kMesh, "--times", "1,0"})) == std::vector<double>{1, 0});
-  const std::vector<double> eased = frame_times(parse({kMesh, "--frames", "3", "--ease", "smoothstep"}));
+  const std::vector<double> eased =
+      frame_times(parse({kMesh, "--frames", "3", "--ease", "smoothstep"}));
   CHECK(eased == std::vector<double>{0, 0.5, 1});  // 3 t^2 - 2 t^3 fixes 0, 1/2 and 1
   const std::vector<double> quarter =
       frame_times(parse({kMesh, "--times", "0.25", "--ease", "smoothstep"}));

@@ -48,10 +48,11 @@ TEST_CASE("ct-eval args: defaults match the library defaults") {
 }
 
 TEST_CASE("ct-eval args: every option binds to its field") {
-  const Args a = parse({kMesh, "-o", "e.json", "--require", "min_angle>=15", "--require",
-                        "steiner<=40", "--picture", "p.png", "--color-by", "distortion",
-                        "--histogram", "h.png", "--bins", "7", "--e-max", "2.5",
-                        "--per-triangle", "--modulus-bound", "-v"});
+  const Args a =
+      parse({kMesh,        "-o",          "e.json",         "--require",       "min_angle>=15",
+             "--require",  "steiner<=40", "--picture",      "p.png",           "--color-by",
+             "distortion", "--histogram", "h.png",          "--bins",          "7",
+             "--e-max",    "2.5",         "--per-triangle", "--modulus-bound", "-v"});
   CHECK(a.output == "e.json");
   CHECK(a.require == std::vector<std::string>{"min_angle>=15", "steiner<=40"});
   CHECK(a.picture == "p.png");

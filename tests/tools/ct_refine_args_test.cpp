@@ -45,10 +45,16 @@ TEST_CASE("ct-refine args: defaults match the library defaults") {
 }
 
 TEST_CASE("ct-refine args: every option binds to its field") {
-  const Args a = parse({kMesh, "-o", "r.json", "--min-angle", "25", "--max-steiner", "7",
-                        "--max-edge", "0.5", "--max-iterations", "9", "--keep-boundary",
-                        "--no-remesh", "--subdivisions", "3", "--report", "-", "--picture",
-                        "p.png", "-vv"});
+  const Args a = parse({kMesh,         "-o",
+                        "r.json",      "--min-angle",
+                        "25",          "--max-steiner",
+                        "7",           "--max-edge",
+                        "0.5",         "--max-iterations",
+                        "9",           "--keep-boundary",
+                        "--no-remesh", "--subdivisions",
+                        "3",           "--report",
+                        "-",           "--picture",
+                        "p.png",       "-vv"});
   CHECK(a.output == "r.json");
   CHECK(a.refine.min_angle_deg == 25);
   CHECK(a.refine.max_steiner == 7);

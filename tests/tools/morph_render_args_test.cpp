@@ -54,8 +54,8 @@ TEST_CASE("morph-render args: defaults") {
 
 TEST_CASE("morph-render args: options bind, colours and the view box are parsed") {
   const Args a = parse({kFrames, "-o", "f_%04d.png", "--color-by", "rotation", "--background",
-                        "#102030", "--color", "10,20,30", "--view", "0,1,2,3", "--size",
-                        "64x32", "--wireframe", "-j", "3", "--png-level", "9"});
+                        "#102030", "--color", "10,20,30", "--view", "0,1,2,3", "--size", "64x32",
+                        "--wireframe", "-j", "3", "--png-level", "9"});
   CHECK(a.output == "f_%04d.png");
   CHECK(a.color_by == "rotation");
   CHECK(a.render.opaque);
@@ -104,8 +104,8 @@ TEST_CASE("morph-render args: usage errors exit 2 with one line naming the optio
   CHECK(usage({"--warp", "beier-neely", "--source-image", kSource, "--target-image", kTarget,
                "--sheet", "s.png"},
               "needs --lines") == "");
-  CHECK(usage({kFrames, "--warp", "mls-rigid", "--source-image", kSource, "--target-image",
-               kTarget, "--points", kPoints, "--sheet", "s.png"},
+  CHECK(usage({kFrames, "--warp", "mls-rigid", "--source-image", kSource, "--target-image", kTarget,
+               "--points", kPoints, "--sheet", "s.png"},
               "FRAMES: not with --warp") == "");
 }
 

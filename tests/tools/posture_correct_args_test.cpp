@@ -53,8 +53,8 @@ TEST_CASE("posture-correct args: defaults match the library defaults") {
 TEST_CASE("posture-correct args: options bind, the flags invert their fields") {
   const Args a = parse({kModel, kKinect, "-o", "c.csv", "--method", "KNN", "--neighbours", "7",
                         "--thesis-weights", "--fixed-weights", "--stretchy-bones",
-                        "--reference-output", "--incremental", "--save-model", "m.mkgp",
-                        "--report", "r.json", "--with-reliability"});
+                        "--reference-output", "--incremental", "--save-model", "m.mkgp", "--report",
+                        "r.json", "--with-reliability"});
   CHECK(a.kinect == kKinect);
   CHECK(a.output == "c.csv");
   CHECK(a.corrector.spatial == morphkit::SpatialPredictor::kNearestNeighbours);

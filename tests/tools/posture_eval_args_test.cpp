@@ -50,6 +50,5 @@ TEST_CASE("posture-eval args: usage errors exit 2 with one line naming the optio
   CHECK(usage({kKinect, kMocap, "--trajectory", "Tail", "t.png"}, "unknown joint 'Tail'") == "");
   CHECK(usage({"-", "-", kMocap}, "FILES: at most one of them can be - (stdin)") == "");
   CHECK(usage({kKinect, kMocap, "--report", "-"}, "stdout holds the table") == "");
-  CHECK(usage({kKinect, kMocap, "--trajectory", "HandRight", "-"}, "stdout holds the table") ==
-        "");
+  CHECK(usage({kKinect, kMocap, "--trajectory", "HandRight", "-"}, "stdout holds the table") == "");
 }

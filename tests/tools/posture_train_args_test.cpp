@@ -44,9 +44,10 @@ TEST_CASE("posture-train args: defaults match the library defaults") {
 }
 
 TEST_CASE("posture-train args: options bind, pairs repeat, --seed reaches the mixture") {
-  const Args a = parse({"--pair", kKinect, kMocap, "--pair", "-", kMocap, "--list", kList, "-o",
-                        "-", "--regions", "4", "--samples", "10", "--nearest", "2", "--budget",
-                        "0.5", "--seed", "11", "--full", "--report", "r.json"});
+  const Args a = parse({"--pair",    kKinect, kMocap,      "--pair",   "-",         kMocap,
+                        "--list",    kList,   "-o",        "-",        "--regions", "4",
+                        "--samples", "10",    "--nearest", "2",        "--budget",  "0.5",
+                        "--seed",    "11",    "--full",    "--report", "r.json"});
   CHECK(a.pairs == std::vector<std::string>{kKinect, kMocap, "-", kMocap});
   CHECK(a.list == kList);
   CHECK(a.output == "-");

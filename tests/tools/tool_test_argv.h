@@ -56,8 +56,8 @@ inline ToolRun run_captured(const std::string& tool, std::vector<std::string> ar
   std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
   std::streambuf* old_err = std::cerr.rdbuf(err.rdbuf());
   ToolRun r;
-  r.code = morphkit::tools::run_tool(tool.c_str(), "A test tool", argv.argc(), argv.argv(),
-                                     setup, run);
+  r.code =
+      morphkit::tools::run_tool(tool.c_str(), "A test tool", argv.argc(), argv.argv(), setup, run);
   std::cout.rdbuf(old_out);
   std::cerr.rdbuf(old_err);
   r.out = out.str();

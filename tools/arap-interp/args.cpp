@@ -140,7 +140,8 @@ void add_args(CLI::App& app, Args& a) {
   app.callback([&a, &app] {
     if (app.count("--turn")) a.arap.rotation.turn_deg = a.turn;
     a.arap.anchor = a.anchor == "centroid" ? -1 : std::stoi(a.anchor);
-    require_one_dash(Dash::stdout_output, "-o, --report, --gltf, --picture", {a.output, a.report, a.gltf, a.picture});
+    require_one_dash(Dash::stdout_output, "-o, --report, --gltf, --picture",
+                     {a.output, a.report, a.gltf, a.picture});
   });
 }
 

@@ -27,8 +27,7 @@ void add_args(CLI::App& app, Args& a) {
             return parse_requirement(text, r);
           },
           ""));
-  app.add_option("--picture", a.picture,
-                 "Write a PNG of both meshes, thin triangles highlighted")
+  app.add_option("--picture", a.picture, "Write a PNG of both meshes, thin triangles highlighted")
       ->type_name("FILE.png")
       ->check(output_file());
   app.add_option("--color-by", a.color_by,
@@ -53,7 +52,8 @@ void add_args(CLI::App& app, Args& a) {
                "can reach, from quadrilateral moduli (at most 32 input vertices)");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
-    require_one_dash(Dash::stdout_output, "-o, --picture, --histogram", {a.output, a.picture, a.histogram});
+    require_one_dash(Dash::stdout_output, "-o, --picture, --histogram",
+                     {a.output, a.picture, a.histogram});
   });
 }
 

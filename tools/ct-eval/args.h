@@ -12,14 +12,14 @@
 namespace morphkit::tools::ct_eval {
 
 struct Args {
-  std::string input = "-";   ///< MESH: compatible-mesh JSON or "-" (stdin)
-  std::string output = "-";  ///< -o: metrics JSON; "-" is stdout
+  std::string input = "-";           ///< MESH: compatible-mesh JSON or "-" (stdin)
+  std::string output = "-";          ///< -o: metrics JSON; "-" is stdout
   std::vector<std::string> require;  ///< --require KEY OP VALUE, repeatable
-  std::string picture;       ///< --picture: PNG of both meshes by angle quality
-  std::string color_by = "angle";  ///< --color-by: picture colours, "angle" or "distortion" (E)
-  std::string histogram;     ///< --histogram: PNG of the E distribution
-  bool per_triangle = false; ///< --per-triangle: E of every triangle in the JSON
-  bool modulus_bound = false;  ///< --modulus-bound: the bound of modulus_angle_bound()
+  std::string picture;               ///< --picture: PNG of both meshes by angle quality
+  std::string color_by = "angle";    ///< --color-by: picture colours, "angle" or "distortion" (E)
+  std::string histogram;             ///< --histogram: PNG of the E distribution
+  bool per_triangle = false;         ///< --per-triangle: E of every triangle in the JSON
+  bool modulus_bound = false;        ///< --modulus-bound: the bound of modulus_angle_bound()
   MeshEvaluationOptions evaluation;
   int verbosity = 0;
 };

@@ -68,8 +68,7 @@ int run(const Args& a) {
   }
   if (!a.histogram.empty()) {
     HistogramPictureOptions h;
-    h.title = "E per triangle (eqs. 3.7-3.8), " +
-              std::to_string(e.triangles) + " triangles";
+    h.title = "E per triangle (eqs. 3.7-3.8), " + std::to_string(e.triangles) + " triangles";
     h.x_label = "E";
     write_histogram_picture(a.histogram, e.edge_deformation_stats, h);
   }
@@ -92,6 +91,6 @@ int main(int argc, char** argv) {
   using namespace morphkit::tools::ct_eval;
   Args args;
   return morphkit::tools::run_tool(
-      kTool, "Quality metrics of a compatible mesh (angles, edge deformation), CI thresholds",
-      argc, argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+      kTool, "Quality metrics of a compatible mesh (angles, edge deformation), CI thresholds", argc,
+      argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
 }

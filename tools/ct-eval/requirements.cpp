@@ -40,7 +40,7 @@ std::vector<std::string> failed_requirements(
     const auto it = std::find_if(metrics.begin(), metrics.end(),
                                  [&](const auto& m) { return m.first == r.key; });
     const double v = it == metrics.end() ? NAN : it->second;
-    const bool ok = r.op == ">=" ? v >= r.value
+    const bool ok = r.op == ">="   ? v >= r.value
                     : r.op == "<=" ? v <= r.value
                     : r.op == ">"  ? v > r.value
                     : r.op == "<"  ? v < r.value

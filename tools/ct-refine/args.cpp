@@ -54,7 +54,8 @@ void add_args(CLI::App& app, Args& a) {
       ->check(output_file());
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
-    require_one_dash(Dash::stdout_output, "-o, --report, --picture", {a.output, a.report, a.picture});
+    require_one_dash(Dash::stdout_output, "-o, --report, --picture",
+                     {a.output, a.report, a.picture});
   });
 }
 

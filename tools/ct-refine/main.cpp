@@ -73,8 +73,8 @@ int run(Args& a) {
   const std::string name = input_name(a.input);
   if (!input.layers.empty()) {
     // Refinement changes the triangles, so per-triangle depth and parts would no longer apply.
-    throw InvalidInput(name +
-                       ": a layered (posed) mesh cannot be refined; run ct-refine before pose-deform");
+    throw InvalidInput(
+        name + ": a layered (posed) mesh cannot be refined; run ct-refine before pose-deform");
   }
   const MeshQuality before = mesh_quality(input);
   log.info("read " + std::to_string(before.vertices) + " vertices, " +
@@ -125,6 +125,6 @@ int main(int argc, char** argv) {
   using namespace morphkit::tools::ct_refine;
   Args args;
   return morphkit::tools::run_tool(
-      kTool, "Refines a compatible mesh pair: both meshes valid, smallest angle raised", argc,
-      argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+      kTool, "Refines a compatible mesh pair: both meshes valid, smallest angle raised", argc, argv,
+      [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
 }

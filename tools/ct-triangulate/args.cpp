@@ -73,8 +73,10 @@ void add_args(CLI::App& app, Args& a) {
       "Also check the mesh as re-read from its JSON text (it is always checked in memory)");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
-    require_one_dash(Dash::stdin_input, "SOURCE, TARGET, --anchors", {a.source, a.target, a.anchors});
-    require_one_dash(Dash::stdout_output, "-o, --report, --picture", {a.output, a.report, a.picture});
+    require_one_dash(Dash::stdin_input, "SOURCE, TARGET, --anchors",
+                     {a.source, a.target, a.anchors});
+    require_one_dash(Dash::stdout_output, "-o, --report, --picture",
+                     {a.output, a.report, a.picture});
   });
 }
 

@@ -134,8 +134,7 @@ int run(const Args& a) {
                             [&](std::ostream& o) { write_obj(o, *V, mesh.triangles); });
     }
   }
-  if (!a.report.empty())
-    write_bytes_atomically(a.report, report.to_json());
+  if (!a.report.empty()) write_bytes_atomically(a.report, report.to_json());
   write_bytes_atomically(a.output, json.str());
   return 0;
 }

@@ -182,9 +182,9 @@ void add_args(CLI::App& app, Args& a) {
       throw CLI::ValidationError("-o, --sheet, --video", "give at least one output");
     }
     if (a.output == "-") throw CLI::ValidationError("-o", "frames cannot go to stdout");
-    require_one_dash(Dash::stdin_input, "FRAMES, --source-image, --target-image, --lines, --points",
-                     {a.warp.empty() ? a.frames : "", a.source_image, a.target_image, a.lines,
-                      a.points});
+    require_one_dash(
+        Dash::stdin_input, "FRAMES, --source-image, --target-image, --lines, --points",
+        {a.warp.empty() ? a.frames : "", a.source_image, a.target_image, a.lines, a.points});
     require_one_dash(Dash::stdout_output, "--sheet, --video", {a.sheet, a.video});
     if (!a.color_by.empty() && !(a.source_image.empty() && a.target_image.empty())) {
       throw CLI::ValidationError("--color-by", "not with --source-image/--target-image");

@@ -18,7 +18,7 @@ namespace {
 /// Loads a texture and its scale onto the mesh's pixel frame (`frame` "WxH", "" = the image's
 /// own size). @throws FormatError naming the file if it misses a vertex of `mesh`.
 std::unique_ptr<RgbaImage> load_texture(const std::string& path, const std::string& frame,
-                                               const Points2& mesh, double& sx, double& sy) {
+                                        const Points2& mesh, double& sx, double& sy) {
   if (path.empty()) return nullptr;
   auto image = std::make_unique<RgbaImage>(read_rgba_image(path));
   const std::vector<int> f =
@@ -26,12 +26,12 @@ std::unique_ptr<RgbaImage> load_texture(const std::string& path, const std::stri
   sx = static_cast<double>(image->width) / f[0], sy = static_cast<double>(image->height) / f[1];
   const int i = first_vertex_outside_image(mesh, image->width, image->height, sx, sy);
   if (i >= 0) {
-    throw FormatError(input_name(path), std::to_string(image->width) + "x" + std::to_string(image->height) +
-                                " image does not cover the mesh: vertex " + std::to_string(i) +
-                                " at (" + format_value("%g", mesh(i, 0)) + ", " +
-                                format_value("%g", mesh(i, 1)) +
-                                ") is outside it (hint: "
-                                "--image-frame WxH scales an image onto the silhouette's frame)");
+    throw FormatError(input_name(path),
+                      std::to_string(image->width) + "x" + std::to_string(image->height) +
+                          " image does not cover the mesh: vertex " + std::to_string(i) + " at (" +
+                          format_value("%g", mesh(i, 0)) + ", " + format_value("%g", mesh(i, 1)) +
+                          ") is outside it (hint: "
+                          "--image-frame WxH scales an image onto the silhouette's frame)");
   }
   return image;
 }
@@ -64,8 +64,7 @@ void colour_range(Setup& s, const MorphFrames& m, const std::string& name) {
 void Setup::legend(RgbaImage& image) const {
   if (options.fill != Fill::color_by || legend_title.empty()) return;
   draw_colour_legend(
-      image,
-      options.color_by == ColorBy::rotation ? ColorScale::diverging : ColorScale::sequential,
+      image, options.color_by == ColorBy::rotation ? ColorScale::diverging : ColorScale::sequential,
       legend_lo, legend_hi, legend_title);
 }
 

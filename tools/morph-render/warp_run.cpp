@@ -31,8 +31,8 @@ int run_warp(const Args& a, const Log& log) {
   const RgbaImage target = read_rgba_image(a.target_image);
   WarpMorphOptions o = a.warp_options;
   o.opaque = a.render.opaque, o.background = a.render.background;
-  const WarpMorph morph =
-      with_input_context(input_name(file), [&] { return WarpMorph(source, target, c.source, c.target, o); });
+  const WarpMorph morph = with_input_context(
+      input_name(file), [&] { return WarpMorph(source, target, c.source, c.target, o); });
   const int n = a.warp_frames;
   const auto time = [n](int i) { return n == 1 ? 0.0 : static_cast<double>(i) / (n - 1); };
   const std::vector<int> size =
@@ -64,11 +64,11 @@ int run_warp(const Args& a, const Log& log) {
       cells.push_back(morph.render(time(i), a.sheet_cell, cell_h));
       captions.push_back(format_value("t = %.3g", time(i)));
     }
-    write_png(a.sheet,
-              make_contact_sheet(cells, captions, layout.columns,
-                                 o.opaque ? o.background : Rgba8{255, 255, 255, 255}, 0,
-                                 a.sheet_title),
-              a.png_level);
+    write_png(
+        a.sheet,
+        make_contact_sheet(cells, captions, layout.columns,
+                           o.opaque ? o.background : Rgba8{255, 255, 255, 255}, 0, a.sheet_title),
+        a.png_level);
   }
   if (!video.empty()) {
     write_video(a.video, video, a.fps, o.opaque ? o.background : Rgba8{255, 255, 255, 255});

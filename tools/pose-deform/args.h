@@ -13,16 +13,16 @@
 namespace morphkit::tools::pose_deform {
 
 struct Args {
-  std::string mesh;            ///< MESH: compatible mesh, source = the calibration shape
-  std::string skeleton;        ///< --skeleton: calibration-skeleton JSON (required, "-" is stdin)
-  std::string posture = "-";   ///< --posture: skeleton CSV ("-" is stdin)
-  long long frame = -1;        ///< --frame: the `frame` value of the row to use; -1 = first row
+  std::string mesh;           ///< MESH: compatible mesh, source = the calibration shape
+  std::string skeleton;       ///< --skeleton: calibration-skeleton JSON (required, "-" is stdin)
+  std::string posture = "-";  ///< --posture: skeleton CSV ("-" is stdin)
+  long long frame = -1;       ///< --frame: the `frame` value of the row to use; -1 = first row
   std::string camera = "orthographic";  ///< --camera orthographic|pinhole
-  double focal = 0;            ///< --focal: pinhole focal length in pixels; 0 = fitted
-  double scale = 0;            ///< --scale: pixels per metre (or focal); 0 = fitted
-  std::vector<double> offset;  ///< --offset X,Y in pixels, with --scale
-  std::string output = "-";    ///< -o: the posed compatible mesh
-  std::string report;          ///< --report: metrics JSON
+  double focal = 0;                     ///< --focal: pinhole focal length in pixels; 0 = fitted
+  double scale = 0;                     ///< --scale: pixels per metre (or focal); 0 = fitted
+  std::vector<double> offset;           ///< --offset X,Y in pixels, with --scale
+  std::string output = "-";             ///< -o: the posed compatible mesh
+  std::string report;                   ///< --report: metrics JSON
   PoseDeformOptions deform;
   int verbosity = 0;
 };

@@ -53,10 +53,12 @@ void require_inside(const Joints2& joints, int width, int height, const std::str
 // `skeleton` names the calibration file in messages.
 JointCamera camera(const Args& a, const CalibrationSkeleton& calibration,
                    const std::string& skeleton) {
-  const CameraModel model = a.camera == "pinhole" ? CameraModel::pinhole : CameraModel::orthographic;
+  const CameraModel model =
+      a.camera == "pinhole" ? CameraModel::pinhole : CameraModel::orthographic;
   if (a.scale > 0) return JointCamera{model, a.scale, {a.offset[0], a.offset[1]}};
   if (!calibration.has_posture) {
-    throw FormatError(skeleton, "no \"posture\" to fit the camera from (give --scale and --offset)");
+    throw FormatError(skeleton,
+                      "no \"posture\" to fit the camera from (give --scale and --offset)");
   }
   return with_input_context(skeleton, [&] {
     return fit_joint_camera(calibration.posture, calibration.joints, model, a.focal);
@@ -77,16 +79,17 @@ int run(const Args& a) {
   if (calibration.image_width > 0) {
     if (width > 0 && (width != calibration.image_width || height != calibration.image_height)) {
       throw FormatError(skeleton, "image_size " + std::to_string(calibration.image_width) + "x" +
-                                        std::to_string(calibration.image_height) +
-                                        " differs from the mesh's source image " +
-                                        std::to_string(width) + "x" + std::to_string(height));
+                                      std::to_string(calibration.image_height) +
+                                      " differs from the mesh's source image " +
+                                      std::to_string(width) + "x" + std::to_string(height));
     }
     width = calibration.image_width, height = calibration.image_height;
   }
   require_inside(calibration.joints, width, height, skeleton);
-  const PoseDeformer deformer = with_input_context(skeleton, [&] {
-    return PoseDeformer(mesh.source, mesh.triangles, calibration.joints, a.deform);
-  }, "the skeleton does not match the mesh's source shape");
+  const PoseDeformer deformer = with_input_context(
+      skeleton,
+      [&] { return PoseDeformer(mesh.source, mesh.triangles, calibration.joints, a.deform); },
+      "the skeleton does not match the mesh's source shape");
 
   const Skeleton pose = pick_frame(read_skeleton_csv(a.posture), a.frame, posture);
   const JointCamera cam = camera(a, calibration, skeleton);
@@ -98,7 +101,8 @@ int run(const Args& a) {
            std::to_string(d.overlapping_parts.size()) + " overlapping part pairs, " +
            std::to_string(d.inverted) + " inverted triangles");
   if (d.inverted > 0) {
-    throw SolverError(std::to_string(d.inverted) + " triangles fold over at the joints in this "
+    throw SolverError(std::to_string(d.inverted) +
+                      " triangles fold over at the joints in this "
                       "pose (try a finer mesh: ct-refine --max-edge, or --blend-width)");
   }
   mesh.source = d.vertices;
@@ -118,11 +122,14 @@ int run(const Args& a) {
     report.set("camera.offset_x", cam.offset.x());
     report.set("camera.offset_y", cam.offset.y());
     if (calibration.has_posture)
-      report.set("camera.rms_residual", camera_rms_residual(cam, calibration.posture, calibration.joints));
+      report.set("camera.rms_residual",
+                 camera_rms_residual(cam, calibration.posture, calibration.joints));
     report.set("triangles", static_cast<int>(mesh.triangles.rows()));
     report.set("inverted", d.inverted);
     for (const auto& [p, q] : d.overlapping_parts) {
-      report.set("overlaps." + std::string(body_part_name(p)) + "." + std::string(body_part_name(q)), true);
+      report.set(
+          "overlaps." + std::string(body_part_name(p)) + "." + std::string(body_part_name(q)),
+          true);
     }
     write_bytes_atomically(a.report, report.to_json());
   }
@@ -137,6 +144,6 @@ int main(int argc, char** argv) {
   using namespace morphkit::tools::pose_deform;
   Args args;
   return morphkit::tools::run_tool(
-      kTool, "Deforms a calibration shape into a posture, with depth-ordered body parts", argc, argv,
-      [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+      kTool, "Deforms a calibration shape into a posture, with depth-ordered body parts", argc,
+      argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
 }

@@ -150,7 +150,8 @@ void add_args(CLI::App& app, Args& a) {
                           : method == "knn"       ? SpatialPredictor::kNearestNeighbours
                                                   : SpatialPredictor::kGp;
     require_one_dash(Dash::stdin_input, "MODEL, KINECT", {a.model, a.kinect});
-    require_one_dash(Dash::stdout_output, "-o, --report, --save-model", {a.output, a.report, a.save_model});
+    require_one_dash(Dash::stdout_output, "-o, --report, --save-model",
+                     {a.output, a.report, a.save_model});
     if (a.thesis_weights) a.corrector.mixture_weights = MixtureWeights::kSimilarity;
     if (a.fixed_weights) a.corrector.precision_weights = false;
   });

@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 
-
 namespace morphkit::tools::posture_eval {
 
 struct Args {

@@ -102,8 +102,7 @@ int run(const Args& a) {
            std::to_string(kinect.size()) + " frames in " + format_number(seconds) + " s; " +
            std::to_string(pruned) + " samples pruned by budgeting");
 
-  if (!a.report.empty())
-    write_bytes_atomically(a.report, r.to_json());
+  if (!a.report.empty()) write_bytes_atomically(a.report, r.to_json());
   write_bytes_atomically(a.output, json.str());
   return 0;
 }
