@@ -31,7 +31,7 @@ std::string read_bounded(std::istream& in, const std::string& name, std::size_t 
     }
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
   }
-  if (in.bad()) throw FormatError(name, "read error: " + std::strerror(errno));
+  if (in.bad()) throw FormatError(name, std::string("read error: ") + std::strerror(errno));
   return text;
 }
 
@@ -48,7 +48,7 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   }
   if (status.type() == fs::file_type::directory) throw FormatError(path, "is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path, "cannot open: " + std::strerror(errno));
+  if (!in) throw FormatError(path, std::string("cannot open: ") + std::strerror(errno));
   const std::uintmax_t size =
       status.type() == fs::file_type::regular ? fs::file_size(path, ec) : std::uintmax_t{0};
   return read_bounded(in, path, max_bytes, ec ? 0 : size);

@@ -17,6 +17,7 @@
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"
 #include "tools/ct-eval/args.h"
+#include "tools/ct-eval/requirements.h"
 
 namespace morphkit::tools::ct_eval {
 namespace {
