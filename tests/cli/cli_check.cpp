@@ -2,7 +2,8 @@
 // cli-check: the reader side of the CLI tests (tests/cli/run_tool.cmake). Exit 0 when the file
 // is what the test expects, 1 with one line on stderr otherwise.
 //   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
-//   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text)
+//   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text; !KEY:
+//                                            the key must be absent)
 //   cli-check obj FILE --mesh MESH.json [--side source|target]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
 //   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
@@ -47,15 +48,24 @@ void check_report(const std::string& file, const std::vector<std::string>& keys)
   std::ifstream in(file);
   expect(bool(in), file + ": cannot open");
   const nlohmann::json report = nlohmann::json::parse(in);
+  const auto pointer = [](const std::string& dotted) {
+    std::string path = "/" + dotted;
+    for (char& c : path) c = c == '.' ? '/' : c;
+    return nlohmann::json::json_pointer(path);
+  };
   for (const std::string& key_value : keys) {
+    if (key_value.rfind('!', 0) == 0) {
+      expect(!report.contains(pointer(key_value.substr(1))),
+             file + ": unexpected key " + key_value.substr(1));
+      continue;
+    }
     const auto eq = key_value.find('=');
     const std::string key = key_value.substr(0, eq);
-    std::string path = "/" + key;
-    for (char& c : path) c = c == '.' ? '/' : c;
-    expect(report.contains(nlohmann::json::json_pointer(path)), file + ": no key " + key);
+    const nlohmann::json::json_pointer path = pointer(key);
+    expect(report.contains(path), file + ": no key " + key);
     if (eq == std::string::npos) continue;
     const nlohmann::json want = nlohmann::json::parse(key_value.substr(eq + 1));
-    const nlohmann::json& got = report.at(nlohmann::json::json_pointer(path));
+    const nlohmann::json& got = report.at(path);
     expect(got == want, file + ": " + key + " is " + got.dump() + ", expected " + want.dump());
   }
 }

@@ -12,7 +12,7 @@ cli_test(${cr} "version" ARGS --version STDOUT_REGEX "^ct-refine \\(morphkit\\) 
 cli_test(${cr} "refines comb vs star"
   ARGS ${R}/comb_star.json -o @OUT@/mesh.json --report @OUT@/report.json STDOUT empty
   CHECK1 mesh @OUT@/mesh.json --input-vertices 12
-  CHECK2 report @OUT@/report.json tool=\"ct-refine\" stop_reason target_met
+  CHECK2 report @OUT@/report.json tool=\"ct-refine\" !valid stop_reason target_met
          source.min_angle target.min_angle source.corner_limit target.corner_limit
          input.source.min_angle stats.flips stats.splits stats.collapses stats.moves stats.polishes steiner_points
          compatible_corner_limit remeshed subdivisions seconds)

@@ -24,8 +24,7 @@ cli_test(${ct} "clockwise input"
 cli_test(${ct} "non-convex pair, reflex vertices apart"
   ARGS ${P}/l_shape.json ${P}/notched.json -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json --input-vertices 6 --source ${P}/l_shape.json
-  CHECK2 report @OUT@/report.json "correspondence.method=\"identity\"" vertices
-  CHECK3 sh -c "! grep -q '\"valid\"' @OUT@/report.json")
+  CHECK2 report @OUT@/report.json "correspondence.method=\"identity\"" vertices !valid)
 cli_test(${ct} "comb vs star, with --check"
   ARGS ${P}/comb.json ${P}/star.json --check -o @OUT@/mesh.json --report @OUT@/report.json
   CHECK1 mesh @OUT@/mesh.json --input-vertices 12 --source ${P}/comb.json --target ${P}/star.json
