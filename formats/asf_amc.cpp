@@ -12,7 +12,7 @@
 
 #include "core/geometry/pi.h"
 #include "formats/format_error.h"
-#include "formats/output_file.h"
+#include "formats/read_text_file.h"
 
 namespace morphkit {
 namespace {

@@ -14,8 +14,8 @@
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
 #include "formats/obj.h"
-#include "formats/output_file.h"
 #include "formats/report.h"
+#include "formats/write_file_atomically.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/mesh_quality_report.h"
@@ -63,7 +63,6 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
   r.set("correspondence.vertices", static_cast<int>(c.source.rows()));
   r.set("correspondence.target_reversed", c.target_reversed);
   if (c.method == "automatic") r.set("correspondence.target_shift", c.target_shift);
-  r.set("valid", true);
   set_mesh_quality(r, mesh_quality(mesh));
   r.set("stats.common_diagonal_splits", stats.common_diagonal_splits);
   r.set("stats.link_path_splits", stats.link_path_splits);
@@ -137,8 +136,7 @@ int run(const Args& a) {
                             [&](std::ostream& o) { write_obj(o, *V, mesh.triangles); });
     }
   }
-  if (!a.report.empty())
-    write_bytes_atomically(a.report, report.to_json());
+  if (!a.report.empty()) write_bytes_atomically(a.report, report.to_json());
   write_bytes_atomically(a.output, json.str());
   return 0;
 }

@@ -9,10 +9,10 @@
 #include "core/errors.h"
 #include "core/posture/train_posture_model.h"
 #include "formats/format_number.h"
-#include "formats/output_file.h"
 #include "formats/pair_list.h"
 #include "formats/report.h"
 #include "formats/skeleton_csv.h"
+#include "formats/write_file_atomically.h"
 #include "formats/write_gp_model.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
@@ -102,8 +102,7 @@ int run(const Args& a) {
            std::to_string(kinect.size()) + " frames in " + format_number(seconds) + " s; " +
            std::to_string(pruned) + " samples pruned by budgeting");
 
-  if (!a.report.empty())
-    write_bytes_atomically(a.report, r.to_json());
+  if (!a.report.empty()) write_bytes_atomically(a.report, r.to_json());
   write_bytes_atomically(a.output, json.str());
   return 0;
 }
