@@ -11,16 +11,6 @@ namespace {
 // A contraction may first leave the changed triangles down to this fraction of the floors.
 constexpr double kSlack = 0.5;
 
-double longest_edge(const RefinementMesh& m) {
-  double longest = 0.0;
-  for (int t = 0; t < m.num_triangles(); ++t)
-    for (int k = 0; k < 3; ++k)
-      for (int side = 0; side < 2; ++side) {
-        const int a = m.triangle(t)[k], b = m.triangle(t)[(k + 1) % 3];
-        longest = std::max(longest, (m.position(side, a) - m.position(side, b)).norm());
-      }
-  return longest;
-}
 
 }  // namespace
 
@@ -51,7 +41,7 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
         int flips = 0, moves = 0;
         trial.improve_around(w, &flips, &moves);
         if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1])) continue;
-        if (max_edge > 0.0 && longest_edge(trial) > max_edge) continue;  // flips, moves
+        if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
         mesh = std::move(trial);
         ++result.collapses;
         result.flips += flips;

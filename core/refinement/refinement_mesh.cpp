@@ -130,6 +130,15 @@ double RefinementMesh::triangle_min_angle(int side, int t) const {
   return std::min({corner(P[a], P[b], P[c]), corner(P[b], P[c], P[a]), corner(P[c], P[a], P[b])});
 }
 
+double RefinementMesh::longest_edge() const {
+  double longest = 0.0;
+  for (const auto& tri : tris_)
+    for (int k = 0; k < 3; ++k)
+      for (const auto& P : pos_)
+        longest = std::max(longest, (P[tri[k]] - P[tri[(k + 1) % 3]]).norm());
+  return longest;
+}
+
 double RefinementMesh::min_angle(int side) const {
   double m = 180.0;
   for (int t = 0; t < num_triangles(); ++t) m = std::min(m, triangle_min_angle(side, t));

@@ -36,6 +36,8 @@ public:
   /// are known only to a few digits.
   double min_spacing(int side) const { return min_spacing_[side]; }
 
+  /// Longest edge over both meshes (mesh units).
+  double longest_edge() const;
   /// Smallest triangle angle of one mesh.
   double min_angle(int side) const;
   /// The three angles of triangle t in one mesh (at its vertices 0, 1, 2).

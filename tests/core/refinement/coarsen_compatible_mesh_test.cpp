@@ -29,17 +29,6 @@ CompatibleMesh over_refined(const CompatibleMesh& mesh) {
   return morphkit::subdivide_compatible_mesh(morphkit::refine_compatible_mesh(mesh, o).mesh);
 }
 
-double longest_edge(const RefinementMesh& m) {
-  double longest = 0.0;
-  for (int t = 0; t < m.num_triangles(); ++t)
-    for (int k = 0; k < 3; ++k)
-      for (int side = 0; side < 2; ++side) {
-        const int a = m.triangle(t)[k], b = m.triangle(t)[(k + 1) % 3];
-        longest = std::max(longest, (m.position(side, a) - m.position(side, b)).norm());
-      }
-  return longest;
-}
-
 }  // namespace
 
 TEST_CASE("coarsen_compatible_mesh: removes Steiner points, keeps validity, floors and inputs") {
@@ -72,14 +61,14 @@ TEST_CASE("coarsen_compatible_mesh: max_edge holds and the result is determinist
   for (const auto& c : morphkit::test::random_meshes(3, 11)) {
     const CompatibleMesh fine = over_refined(c.mesh);
     RefinementMesh probe(fine);
-    const double limit = 1.5 * longest_edge(probe);
+    const double limit = 1.5 * probe.longest_edge();
     RefinementMesh a(fine), b(fine);
     const std::array<double, 2> floor{0.0, 0.0};
     const auto ra = morphkit::coarsen_compatible_mesh(a, floor, limit);
     morphkit::coarsen_compatible_mesh(b, floor, limit);
     INFO(c.name);
     REQUIRE(ra.collapses > 0);
-    REQUIRE(longest_edge(a) <= limit);
+    REQUIRE(a.longest_edge() <= limit);
     REQUIRE(a.mesh().source == b.mesh().source);
     REQUIRE(a.mesh().target == b.mesh().target);
     REQUIRE(a.mesh().triangles == b.mesh().triangles);
