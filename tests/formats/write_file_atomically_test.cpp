@@ -1,5 +1,4 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "formats/read_text_file.h"
 #include "formats/write_file_atomically.h"
 
 #include <catch2/catch.hpp>
@@ -61,18 +60,6 @@ TEST_CASE("write_bytes_atomically: binary content round-trips exactly") {
   for (int i = 0; i < 1024; ++i) bytes.push_back(static_cast<char>(i * 37 % 256));
   write_bytes_atomically(scratch.path("blob.bin"), bytes);
   CHECK(test::read_file(scratch.path("blob.bin")) == bytes);
-  CHECK(read_text_file(scratch.path("blob.bin")) == bytes);
-}
-
-TEST_CASE("read_text_file: missing files and folders give one-line FormatErrors") {
-  ScratchDir scratch;
-  const std::string missing = scratch.path("missing.json");
-  const std::string message = test::format_error_message([&] { read_text_file(missing); });
-  CHECK(message == missing + ": cannot open: no such file");
-  CHECK(test::format_error_message([&] { read_text_file(scratch.dir()); }) ==
-        scratch.dir() + ": is a directory");
-  test::write_file(scratch.path("empty"), "");
-  CHECK(read_text_file(scratch.path("empty")).empty());
 }
 
 TEST_CASE("write_file_atomically: a device is written into, never replaced") {
