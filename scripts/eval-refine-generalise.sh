@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The refinement protocol of docs/evaluation.md: scripts/eval-refine.sh on one half of the pairs
+# The refinement protocol of ct-refine(1) (EVALUATION): scripts/eval-refine.sh on one half of the pairs
 # (tune: Kimia-99 classes 1-4; report: classes 5-9 and generated shapes) at every resolution
 # (ct-triangulate's native contour, 32, 64 and 128 vertices), then one summary table: per
 # resolution the pairs that reach min(20, corner limit, compatible corner limit) in both meshes,
@@ -36,7 +36,7 @@ done
 python3 - "$out" "$set_name" $resolutions <<'PY'
 import json, os, sys
 out, set_name, resolutions = sys.argv[1], sys.argv[2], sys.argv[3:]
-print(f"ct-refine protocol, {set_name} pairs (docs/evaluation.md); reached: both meshes at "
+print(f"ct-refine protocol, {set_name} pairs (ct-refine(1), EVALUATION); reached: both meshes at "
       "min(20, corner limit, compatible corner limit)")
 print(f"{'vertices':<9} {'pairs':>5} {'reached':>12} {'below floor':>11} {'Steiner med':>11} "
       f"{'mean':>7} {'input med':>9} {'s median':>8} {'s max':>7} {'> 10 s':>6}")

@@ -5,7 +5,7 @@
 #                               [-j FILE] [-k] [-S] [DIR]
 #   DIR  folder with trainimageC_K.png (default ../shared/data/shapes/kimia99 from the repo root);
 #        when it is absent only the project's own pairs are evaluated
-#   -s   the pairs (docs/evaluation.md, "Refinement protocol"):
+#   -s   the pairs (ct-refine(1), "EVALUATION"):
 #        current (default): the polygon pairs of testdata/polygons/corpus.txt and the 352 Kimia-99
 #          pairs of scripts/eval-triangulate.sh (human-airplane, human-human, fish-ray, quadrupeds);
 #        tune: Kimia-99 classes 1-4 only (fish, rabbits, quadrupeds, humans): each instance
