@@ -52,7 +52,10 @@ Rows read_joints(const JsonChecker& check, const Json& root, const char* key) {
 }  // namespace
 
 void write_calibration_skeleton_json(std::ostream& out, const CalibrationSkeleton& s) {
-  if (!s.joints.allFinite() || (s.has_posture && !s.posture.allFinite())) {
+  // isFinite() tests each value (Eigen's allFinite() subtracts, which traps on infinities when
+  // floating-point exceptions are enabled, as in the sanitizer test build).
+  if (!s.joints.array().isFinite().all() ||
+      (s.has_posture && !s.posture.array().isFinite().all())) {
     throw InvalidInput("write_calibration_skeleton_json: non-finite joint coordinate");
   }
   out << "{\n  \"type\": \"calibration_skeleton\",\n  \"version\": 1,\n";
