@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tools/arap-interp/args.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 
 #include "core/geometry/smoothstep.h"
+#include "core/posture/scoped_fp_traps_off.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
 #include "tools/common/require_one_dash.h"
@@ -38,8 +40,12 @@ std::string name_of(const std::map<std::string, Method>& names, Method method) {
 // A time of --times: a number in [0, 1] (NaN is refused too).
 std::string check_time(const std::string& text) {
   char* end = nullptr;
-  const double t = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(t >= 0.0 && t <= 1.0)) {
+  double t = 0.0;
+  {
+    const ScopedFpTrapsOff quiet;  // strtod may overflow ("1e999"); NaN is tested below
+    t = std::strtod(text.c_str(), &end);
+  }
+  if (text.empty() || *end != '\0' || !std::isfinite(t) || t < 0.0 || t > 1.0) {
     return "'" + text + "' is not a time in [0, 1]";
   }
   return "";
