@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/geometry/pi.h"
+#include "core/geometry/triangle_min_angle.h"
 #include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/write_file_atomically.h"
@@ -42,16 +43,8 @@ cv::Scalar ramp(double value, double max) {
 
 // Smallest interior angle of triangle (a, b, c) in degrees; 0 for a degenerate triangle.
 double min_angle_deg(const Points2& V, int a, int b, int c) {
-  const Eigen::RowVector2d p[3] = {V.row(a), V.row(b), V.row(c)};
-  double smallest = 180.0;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::RowVector2d u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-    const double nu = u.norm(), nv = v.norm();
-    if (nu == 0.0 || nv == 0.0) return 0.0;
-    const double cosine = std::clamp(u.dot(v) / (nu * nv), -1.0, 1.0);
-    smallest = std::min(smallest, std::acos(cosine) * 180.0 / kPi);
-  }
-  return smallest;
+  return triangle_min_angle(V.row(a).transpose(), V.row(b).transpose(), V.row(c).transpose()) *
+         (180.0 / kPi);
 }
 
 // Maps mesh coordinates into a box of the picture, keeping the aspect ratio, centred.

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/geometry/pi.h"
+#include "core/render/colormap.h"
 #include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/write_file_atomically.h"
@@ -18,11 +19,10 @@ namespace {
 
 constexpr int kShift = 4;  // sub-pixel bits for OpenCV drawing
 
-// White at 0, towards red (BGR) for positive, blue for negative; s in [-1, 1].
+// colormap()'s diverging scale (blue, light grey at 0, red) as an OpenCV BGR colour; s in [-1, 1].
 cv::Scalar diverging(double s) {
-  const double a = std::clamp(std::abs(s), 0.0, 1.0);
-  const double fade = 255 * (1 - 0.85 * a);
-  return s >= 0 ? cv::Scalar(fade, fade, 255) : cv::Scalar(255, fade, fade);
+  const Rgba8 c = colormap(ColorScale::diverging, s);
+  return cv::Scalar(c.b, c.g, c.r);
 }
 
 }  // namespace

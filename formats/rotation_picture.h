@@ -15,9 +15,9 @@ struct RotationPictureOptions {
 
 /// Writes a PNG strip of `panels` frames side by side, all in one common frame of reference,
 /// every triangle filled by its rotation angle at that frame (thesis Fig. 4.5): counter-clockwise
-/// red, clockwise blue, white for none, full colour at the largest |angle| of the whole morph
-/// (given in the caption, degrees); triangles inverted in that frame are black. Frames without
-/// rotations are drawn grey. Atomic. @throws InvalidInput for no frames, bad option values or
+/// red, clockwise blue, light grey for none (colormap()'s diverging scale), full colour at the
+/// largest |angle| of the whole morph (given in the caption, degrees); triangles inverted in that
+/// frame are black. Frames without rotations are drawn grey. Atomic. @throws InvalidInput for no frames, bad option values or
 /// mismatched counts. @throws OutputError if it cannot be written.
 void write_rotation_picture(const std::string& path, const MorphFrames& morph,
                             const RotationPictureOptions& options = {});

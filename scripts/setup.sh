@@ -3,6 +3,7 @@
 # Installs the Debian packages morphkit needs (only the missing ones), configures build/ once and
 # builds everything. Idempotent: with everything in place it takes seconds. Works from any folder.
 # MORPHKIT_BUILD_DIR (default build) names the build folder for this and the other scripts.
+# MORPHKIT_WERROR=ON (.ci/run sets it) makes compiler warnings errors in a newly configured build.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build="${MORPHKIT_BUILD_DIR:-build}"
@@ -31,7 +32,8 @@ log="$build/setup.log"
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   echo "setup: configuring $build/"
   mkdir -p "$build"
-  if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log" 2>&1; then
+  if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
+      -DMORPHKIT_WERROR="${MORPHKIT_WERROR:-OFF}" >"$log" 2>&1; then
     tail -n 40 "$log"
     echo "setup: cmake configuration failed (full log: $log)" >&2
     exit 1

@@ -23,6 +23,7 @@ function(morphkit_add_tool name)
   set_property(GLOBAL APPEND PROPERTY MORPHKIT_TOOLS ${name})
 endfunction()
 
+# Tools are found by folder (each tools/<name>/main.cpp), for the reason given in core/CMakeLists.txt.
 file(GLOB tool_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
 foreach(main ${tool_mains})
   get_filename_component(dir ${main} DIRECTORY)

@@ -55,16 +55,17 @@ TEST_CASE("write_rotation_picture: a PNG strip, bad options refused") {
   CHECK(dir.entries() == std::vector<std::string>{"r.png"});
 }
 
-TEST_CASE("write_rotation_picture: red counter-clockwise, blue clockwise, white for none") {
+TEST_CASE("write_rotation_picture: red counter-clockwise, blue clockwise, light grey for none") {
   const MorphFrames m = rotating_triangle(5, minus_two_to_two);
   const DecodedImage three = drawn(m, 3);  // frames 0, 2, 4
   REQUIRE((three.width == 3 * kSize && three.height == kSize + kSize / 10));
   CHECK(inside(three, 0) == Channels{38, 38, 255});   // -0.2, the largest |angle|: full blue
-  CHECK(inside(three, 1) == kWhite);                  // 0
+  CHECK(inside(three, 1) == Channels{210, 210, 210});  // 0: colormap()'s neutral grey
   CHECK(inside(three, 2) == Channels{255, 38, 38});   // +0.2: full red
   const DecodedImage five = drawn(m, 5);
-  CHECK(inside(five, 3) == Channels{255, 147, 147});  // +0.1: half strength, 255 (1 - 0.425)
-  CHECK(inside(five, 1) == Channels{147, 147, 255});
+  // +0.1: half strength, 210 + 45 / 2 and 210 - (210 - 38.25) / 2, rounded.
+  CHECK(inside(five, 3) == Channels{233, 124, 124});
+  CHECK(inside(five, 1) == Channels{124, 124, 233});
   // Outside the triangle the panel stays white.
   for (int p = 0; p < 5; ++p) CHECK(test::pixel(five, p * kSize + 110, 20) == kWhite);
   // The caption under each panel.
@@ -76,7 +77,7 @@ TEST_CASE("write_rotation_picture: more panels than frames shows each frame once
   const DecodedImage image = drawn(rotating_triangle(2, minus_two_to_two), 8);
   CHECK(image.width == 2 * kSize);
   CHECK(inside(image, 0) == Channels{38, 38, 255});  // -0.2 and -0.1: the first is the largest
-  CHECK(inside(image, 1) == Channels{147, 147, 255});
+  CHECK(inside(image, 1) == Channels{124, 124, 233});
 }
 
 TEST_CASE("write_rotation_picture: inverted triangles are black, frames without rotations grey") {
