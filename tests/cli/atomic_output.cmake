@@ -38,8 +38,10 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   set(D @DATA@)
   atomic_test(ct-triangulate mesh.json ${D}/silhouettes/human.png ${D}/silhouettes/airplane.png
               --vertices 64 -o @OUT@/mesh.json)
+  # A 10-degree target: 0.1 s instead of 9 s for the 20 degrees of the default, and the output
+  # is still more than twice the limit.
   atomic_test(ct-refine refined.json ${D}/arap-interp/human_airplane.json --subdivisions 0
-              -o @OUT@/refined.json)
+              --min-angle 10 -o @OUT@/refined.json)
   atomic_test(ct-eval eval.json ${D}/arap-interp/human_airplane.json --per-triangle
               -o @OUT@/eval.json)
   atomic_test(arap-interp frames.json ${D}/arap-interp/human_airplane.json --frames 10
