@@ -6,22 +6,33 @@
 #include <system_error>
 
 #include "formats/format_error.h"
-#include "formats/obj.h"
+#include "formats/obj_material.h"
 #include "formats/write_file_atomically.h"
 
 namespace morphkit {
 
-void write_obj_sequence(const std::string& dir, const MorphFrames& morph) {
+void write_obj_sequence(const std::string& dir, const MorphFrames& morph,
+                        const ObjOptions& options, const std::string& texture) {
+  namespace fs = std::filesystem;
   std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
     throw OutputError(dir, "cannot create the folder" + (error ? ": " + error.message() : ""));
+  }
+  ObjOptions obj = options;
+  if (!texture.empty()) {
+    obj.mtllib = "morph.mtl";
+    const fs::path relative = fs::absolute(texture).lexically_normal().lexically_relative(
+        fs::absolute(dir).lexically_normal());
+    write_file_atomically((fs::path(dir) / obj.mtllib).string(), [&](std::ostream& out) {
+      write_obj_material(out, relative.empty() ? texture : relative.generic_string());
+    });
   }
   for (std::size_t i = 0; i < morph.frames.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04zu.obj", i);
-    write_file_atomically((std::filesystem::path(dir) / name).string(), [&](std::ostream& out) {
-      write_obj(out, morph.frames[i].vertices, morph.triangles);
+    write_file_atomically((fs::path(dir) / name).string(), [&](std::ostream& out) {
+      write_obj(out, morph.frames[i].vertices, morph.triangles, obj);
     });
   }
 }

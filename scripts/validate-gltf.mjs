@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Validates glTF 2.0 files with the Khronos glTF-Validator (npm package gltf-validator).
 //   node scripts/validate-gltf.mjs FILE.gltf|FILE.glb...
-// Exit 0: no errors (warnings and infos are printed); 1: errors or an unreadable file;
+// Exit 0: no errors and no warnings (infos are printed); 1: errors, warnings or an unreadable file;
 // 77: gltf-validator not installed (CTest's skip code). The module is looked up in
 // $MORPHKIT_NPM_DIR/node_modules (default build/npm, e.g. `npm install --prefix build/npm
 // gltf-validator`), then by Node's usual resolution.
@@ -41,8 +41,8 @@ for (const file of files) {
     });
     const i = report.issues;
     console.log(`${file}: ${i.numErrors} errors, ${i.numWarnings} warnings, ${i.numInfos} infos`);
-    for (const m of i.messages) console.log(`  ${m.severity === 0 ? 'error' : 'note'} ${m.code} ${m.pointer || ''}: ${m.message}`);
-    if (i.numErrors > 0) failed = true;
+    for (const m of i.messages) console.log(`  ${['error', 'warning', 'info', 'hint'][m.severity] || 'note'} ${m.code} ${m.pointer || ''}: ${m.message}`);
+    if (i.numErrors > 0 || i.numWarnings > 0) failed = true;
   } catch (e) {
     console.error(`${file}: ${e.message || e}`);
     failed = true;

@@ -4,12 +4,16 @@
 //   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
 //   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text; !KEY:
 //                                            the key must be absent)
-//   cli-check obj FILE --mesh MESH.json [--side source|target]
+//   cli-check obj FILE --mesh MESH.json [--side source|target] [--flip-y] [--uv-frame WxH]
+//                                            [--mtllib NAME]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
 //   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
 //   cli-check same FILE OTHER                (byte-identical files)
 //   cli-check gp-model FILE [--binary] [--same-as OTHER]   (a posture model, either format;
 //                                            --same-as: the same numbers as OTHER's model)
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -93,13 +97,26 @@ void check_mesh(const std::string& file, int input_vertices, const std::string& 
   expect(steiner >= min_steiner, "only " + std::to_string(steiner) + " Steiner points");
 }
 
-// The OBJ must hold exactly the mesh's `side` vertices (z = 0) and its triangles.
-void check_obj(const std::string& file, const std::string& mesh_file, const std::string& side) {
+// The OBJ must hold exactly the mesh's `side` vertices (z = 0, y negated with `flip_y`) and its
+// triangles (corners 0, 2, 1 when flipped); with `uv_frame` "WxH" one `vt` per vertex, the source
+// vertex's texture coordinates in that pixel frame ((x + 0.5) / W, 1 - (y + 0.5) / H), and faces
+// `a/a b/b c/c`; with `mtllib` that line, a file of that name beside the OBJ, and in it a map_Kd
+// naming an image that exists.
+void check_obj(const std::string& file, const std::string& mesh_file, const std::string& side,
+               bool flip_y, const std::string& uv_frame, const std::string& mtllib) {
   const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);
   const morphkit::Points2& V = side == "target" ? mesh.target : mesh.source;
+  int width = 0, height = 0;
+  if (!uv_frame.empty()) {
+    char x = 0;
+    expect(std::sscanf(uv_frame.c_str(), "%d%c%d", &width, &x, &height) == 3 && width > 0 &&
+               height > 0,
+           "--uv-frame: expected WxH");
+  }
   std::ifstream in(file);
   expect(bool(in), file + ": cannot open");
-  Eigen::Index v = 0, f = 0;
+  Eigen::Index v = 0, vt = 0, f = 0;
+  std::string library;
   for (std::string line; std::getline(in, line);) {
     std::istringstream s(line);
     std::string tag;
@@ -107,22 +124,47 @@ void check_obj(const std::string& file, const std::string& mesh_file, const std:
     if (tag == "v") {
       double x = 0, y = 0, z = 1;
       expect(bool(s >> x >> y >> z) && z == 0.0, file + ": bad vertex line: " + line);
-      expect(v < V.rows() && x == V(v, 0) && y == V(v, 1), file + ": vertex differs: " + line);
+      expect(v < V.rows() && x == V(v, 0) && y == (flip_y ? -V(v, 1) : V(v, 1)),
+             file + ": vertex differs: " + line);
       ++v;
+    } else if (tag == "vt") {
+      double u = 0, w = 0;
+      expect(width > 0 && bool(s >> u >> w), file + ": unexpected vt line: " + line);
+      expect(vt < V.rows() && u >= 0 && u <= 1 && w >= 0 && w <= 1 &&
+                 std::abs(u - (mesh.source(vt, 0) + 0.5) / width) < 1e-12 &&
+                 std::abs(w - (1 - (mesh.source(vt, 1) + 0.5) / height)) < 1e-12,
+             file + ": texture coordinate differs: " + line);
+      ++vt;
     } else if (tag == "f") {
-      for (int k = 0; k < 3; ++k) {
-        int index = 0;
-        expect(bool(s >> index), file + ": bad face line: " + line);
-        expect(f < mesh.triangles.rows() && index == mesh.triangles(f, k) + 1,
+      const int order[2][3] = {{0, 1, 2}, {0, 2, 1}};
+      for (int k : order[flip_y]) {
+        std::string corner;
+        expect(bool(s >> corner), file + ": bad face line: " + line);
+        const std::string index = std::to_string(mesh.triangles(f, k) + 1);
+        expect(f < mesh.triangles.rows() && corner == (width > 0 ? index + "/" + index : index),
                file + ": face differs from the mesh: " + line);
       }
       ++f;
+    } else if (tag == "mtllib") {
+      s >> library;
     }
   }
   expect(v == V.rows(),
          file + ": " + std::to_string(v) + " vertices, the mesh has " + std::to_string(V.rows()));
+  expect(width == 0 || vt == V.rows(), file + ": " + std::to_string(vt) + " texture coordinates");
   expect(f == mesh.triangles.rows(), file + ": " + std::to_string(f) + " faces, the mesh has " +
                                          std::to_string(mesh.triangles.rows()));
+  expect(library == mtllib, file + ": mtllib '" + library + "', expected '" + mtllib + "'");
+  if (mtllib.empty()) return;
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  std::ifstream mtl(folder / mtllib);
+  expect(bool(mtl), file + ": cannot open its material library " + mtllib);
+  std::string image;
+  for (std::string line; std::getline(mtl, line);) {
+    if (line.rfind("map_Kd ", 0) == 0) image = line.substr(7);
+  }
+  expect(!image.empty() && std::filesystem::exists(folder / image),
+         mtllib + ": map_Kd '" + image + "' does not name an existing image");
 }
 
 // A PNG file of at least min_width x min_height pixels, read from its IHDR chunk.
@@ -215,6 +257,11 @@ int main(int argc, char** argv) {
   obj->add_option("FILE", file)->required();
   obj->add_option("--mesh", mesh_file, "the compatible-mesh JSON written with it")->required();
   obj->add_option("--side", side)->check(CLI::IsMember({"source", "target"}));
+  bool flip_y = false;
+  std::string uv_frame, mtllib;
+  obj->add_flag("--flip-y", flip_y, "y negated and corners reversed (y up from pixels)");
+  obj->add_option("--uv-frame", uv_frame, "WxH: vt of the source vertices in that frame");
+  obj->add_option("--mtllib", mtllib, "the material library the OBJ must name");
   int count = -1, max_inverted = -1;
   bool rotations = false;
   CLI::App* frames = app.add_subcommand("frames", "A morph-frames JSON made from a mesh");
@@ -241,7 +288,7 @@ int main(int argc, char** argv) {
   try {
     if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
     if (report->parsed()) check_report(file, keys);
-    if (obj->parsed()) check_obj(file, mesh_file, side);
+    if (obj->parsed()) check_obj(file, mesh_file, side, flip_y, uv_frame, mtllib);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);
     if (png->parsed()) check_png(file, min_width, min_height);
     if (same->parsed()) check_same(file, other);

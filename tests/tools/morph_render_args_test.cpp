@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/common/parse_size.h"
 #include "tools/morph-render/sheet_layout.h"
 #include "tools/tool_test_argv.h"
 
@@ -15,7 +16,7 @@ using morphkit::Rgba8;
 using morphkit::tools::morph_render::add_args;
 using morphkit::tools::morph_render::Args;
 using morphkit::tools::morph_render::parse_color;
-using morphkit::tools::morph_render::parse_size;
+using morphkit::tools::parse_size;
 using morphkit::tools::morph_render::sheet_layout;
 
 const std::string kDir = MORPHKIT_TESTDATA_DIR "/morph-render/";

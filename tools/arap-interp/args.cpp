@@ -9,6 +9,7 @@
 #include "core/posture/scoped_fp_traps_off.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
+#include "tools/common/parse_size.h"
 #include "tools/common/require_one_dash.h"
 #include "tools/common/verbosity_flag.h"
 
@@ -135,6 +136,21 @@ void add_args(CLI::App& app, Args& a) {
   app.add_option("--gltf", a.gltf, "Also write a glTF 2.0 morph animation (.gltf or .glb)")
       ->type_name("FILE")
       ->check(output_file());
+  app.add_option("--source-image", a.source_image,
+                 "Texture of the source mesh, embedded in --gltf and named by --obj-sequence")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--target-image", a.target_image,
+                 "Texture of the target mesh; with --source-image the glTF cross-dissolves")
+      ->type_name("FILE")
+      ->check(input_file());
+  app.add_option("--image-frame", a.image_frame,
+                 "Size of the mesh's pixel frame (the silhouettes'); textures of another size are "
+                 "scaled onto it")
+      ->type_name("WxH")
+      ->check(CLI::Validator([](std::string& s) { return parse_size(s), std::string(); }, ""));
+  app.add_flag("--pixel-frame", a.pixel_frame,
+               "OBJ files keep a silhouette mesh's pixel coordinates (y down) instead of y up");
   app.add_option("--report", a.report, "Write per-frame metrics and rotation statistics as JSON")
       ->type_name("FILE")
       ->check(output_file());
@@ -147,6 +163,12 @@ void add_args(CLI::App& app, Args& a) {
   app.callback([&a, &app] {
     if (app.count("--turn")) a.arap.rotation.turn_deg = a.turn;
     a.arap.anchor = a.anchor == "centroid" ? -1 : std::stoi(a.anchor);
+    if ((!a.source_image.empty() || !a.target_image.empty()) && a.gltf.empty() &&
+        a.obj_dir.empty()) {
+      throw CLI::ValidationError("--source-image", "needs --gltf or --obj-sequence");
+    }
+    require_one_dash(Dash::stdin_input, "MESH, --source-image, --target-image",
+                     {a.mesh, a.source_image, a.target_image});
     require_one_dash(Dash::stdout_output, "-o, --report, --gltf, --picture",
                      {a.output, a.report, a.gltf, a.picture});
   });

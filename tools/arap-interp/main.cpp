@@ -5,16 +5,15 @@
 #include <string>
 
 #include "core/interpolation/arap_interpolator.h"
-#include "formats/gltf_morph.h"
 #include "formats/input_name.h"
 #include "formats/json_morph_frames.h"
-#include "formats/obj_sequence.h"
 #include "formats/read_compatible_mesh_file.h"
 #include "formats/report.h"
 #include "formats/rotation_picture.h"
 #include "formats/write_file_atomically.h"
 #include "tools/arap-interp/args.h"
 #include "tools/arap-interp/make_report.h"
+#include "tools/arap-interp/write_mesh_files.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
 #include "tools/common/run_tool.h"
@@ -52,15 +51,8 @@ int run(const Args& a) {
   std::ostringstream json;
   write_morph_frames_json(json, morph);
   const bool y_down = !provenance.source_image.empty();
+  write_mesh_files(a, morph, provenance);  // first: it reads the textures
   if (!a.picture.empty()) write_rotation_picture(a.picture, morph, {5, 320, y_down});
-  if (!a.gltf.empty()) {
-    GltfMorphOptions gltf;
-    gltf.y_down = y_down;
-    gltf.image_width = provenance.source_image_width;
-    gltf.image_height = provenance.source_image_height;
-    write_gltf_morph(a.gltf, morph, gltf);
-  }
-  if (!a.obj_dir.empty()) write_obj_sequence(a.obj_dir, morph);
   if (!a.report.empty()) {
     const Report report = make_report(a, morph, r, factorise.count(), frames.count());
     write_bytes_atomically(a.report, report.to_json());

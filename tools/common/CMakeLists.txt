@@ -1,9 +1,11 @@
 # morphkit_tools_common: the shared catch ladder, exit codes, logging and TTY-only progress.
 add_library(morphkit_tools_common STATIC
   input_file.cpp
+  load_texture.cpp
   log.cpp
   mesh_quality_report.cpp
   output_file.cpp
+  parse_size.cpp
   progress_bar.cpp
   require_one_dash.cpp
   require_valid_mesh.cpp

@@ -25,6 +25,8 @@ void add_args(CLI::App& app, Args& a) {
                  "Also write PREFIX_source.obj and PREFIX_target.obj (PREFIX ending in / writes "
                  "PREFIX/source.obj and PREFIX/target.obj)")
       ->type_name("PREFIX");
+  app.add_flag("--pixel-frame", a.pixel_frame,
+               "OBJ files keep a silhouette's pixel coordinates (y down) instead of y up");
   app.add_option("--report", a.report, "Write metrics (angles, Steiner points, time) as JSON")
       ->type_name("FILE")
       ->check(output_file());

@@ -17,6 +17,7 @@ struct Args {
   std::string target;        ///< TARGET: same kinds; at most one input is "-"
   std::string output = "-";  ///< -o: compatible-mesh JSON; "-" is stdout
   std::string obj_prefix;    ///< --obj: PREFIX_source.obj and PREFIX_target.obj; "" writes none
+  bool pixel_frame = false;  ///< --pixel-frame: OBJ files keep a silhouette's y-down pixels
   std::string report;        ///< --report: metrics JSON; "" writes none
   std::string picture;       ///< --picture: PNG of both meshes; "" writes none
   std::string anchors;       ///< --anchors: anchor pairs JSON; "" uses no anchors

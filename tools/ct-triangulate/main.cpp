@@ -130,10 +130,12 @@ int run(const Args& a) {
     write_mesh_picture(a.picture, mesh, picture);
   }
   if (!a.obj_prefix.empty()) {
+    ObjOptions obj;
+    obj.frame = mesh_file_frame(src.kind == "image", a.pixel_frame);
     for (const auto& [which, V] :
          {std::pair{"source", &mesh.source}, std::pair{"target", &mesh.target}}) {
       write_file_atomically(obj_path(a.obj_prefix, which),
-                            [&](std::ostream& o) { write_obj(o, *V, mesh.triangles); });
+                            [&](std::ostream& o) { write_obj(o, *V, mesh.triangles, obj); });
     }
   }
   if (!a.report.empty()) write_bytes_atomically(a.report, report.to_json());

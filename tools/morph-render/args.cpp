@@ -7,20 +7,11 @@
 
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
+#include "tools/common/parse_size.h"
 #include "tools/common/require_one_dash.h"
 #include "tools/common/verbosity_flag.h"
 
 namespace morphkit::tools::morph_render {
-
-std::vector<int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
-      w < 1 || h < 1 || w > 16384 || h > 16384) {
-    throw CLI::ValidationError(text, "expected WxH with W and H in 1..16384");
-  }
-  return {w, h};
-}
 
 Rgba8 parse_color(const std::string& text) {
   static const std::map<std::string, Rgba8> named = {{"white", {255, 255, 255, 255}},

@@ -44,9 +44,6 @@ struct Args {
   WarpMorphOptions warp_options;  ///< --line-a/-b/-p, --mls-alpha, --grid-step
 };
 
-/// "WxH" -> {W, H}, each 1..16384. @throws CLI::ValidationError (exit code 2) otherwise.
-std::vector<int> parse_size(const std::string& text);
-
 /// "#rrggbb", "#rrggbbaa", "R,G,B" (0..255) or white, black, grey, gray.
 /// @throws CLI::ValidationError (exit code 2) otherwise.
 Rgba8 parse_color(const std::string& text);

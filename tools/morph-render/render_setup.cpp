@@ -2,40 +2,18 @@
 #include "tools/morph-render/render_setup.h"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/pi.h"
-#include "core/render/image_covers_mesh.h"
 #include "formats/colour_legend.h"
-#include "formats/format_error.h"
-#include "formats/input_name.h"
-#include "formats/png_image.h"
 #include "tools/common/input_context.h"
+#include "tools/common/load_texture.h"
+#include "tools/common/parse_size.h"
 #include "tools/morph-render/format_value.h"
 
 namespace morphkit::tools::morph_render {
 namespace {
-
-/// Loads a texture and its scale onto the mesh's pixel frame (`frame` "WxH", "" = the image's
-/// own size). @throws FormatError naming the file if it misses a vertex of `mesh`.
-std::unique_ptr<RgbaImage> load_texture(const std::string& path, const std::string& frame,
-                                        const Points2& mesh, double& sx, double& sy) {
-  if (path.empty()) return nullptr;
-  auto image = std::make_unique<RgbaImage>(read_rgba_image(path));
-  const std::vector<int> f =
-      frame.empty() ? std::vector<int>{image->width, image->height} : parse_size(frame);
-  sx = static_cast<double>(image->width) / f[0], sy = static_cast<double>(image->height) / f[1];
-  const int i = first_vertex_outside_image(mesh, image->width, image->height, sx, sy);
-  if (i >= 0) {
-    throw FormatError(input_name(path),
-                      std::to_string(image->width) + "x" + std::to_string(image->height) +
-                          " image does not cover the mesh: vertex " + std::to_string(i) + " at (" +
-                          format_value("%g", mesh(i, 0)) + ", " + format_value("%g", mesh(i, 1)) +
-                          ") is outside it (hint: "
-                          "--image-frame WxH scales an image onto the silhouette's frame)");
-  }
-  return image;
-}
 
 /// The value range of --color-by over every frame: rotation symmetric about 0, distortion from 1.
 void colour_range(Setup& s, const MorphFrames& m, const std::string& name) {
@@ -72,10 +50,11 @@ void Setup::legend(RgbaImage& image) const {
 Setup make_setup(const Args& a, const MorphFrames& m, const std::string& name) {
   Setup s;
   RenderOptions& o = s.options = a.render;
-  s.source =
-      load_texture(a.source_image, a.image_frame, m.source, o.source_scale_x, o.source_scale_y);
-  s.target =
-      load_texture(a.target_image, a.image_frame, m.target, o.target_scale_x, o.target_scale_y);
+  Texture source = load_texture(a.source_image, a.image_frame, m.source);
+  Texture target = load_texture(a.target_image, a.image_frame, m.target);
+  if (source.image) o.source_scale_x = source.scale_x(), o.source_scale_y = source.scale_y();
+  if (target.image) o.target_scale_x = target.scale_x(), o.target_scale_y = target.scale_y();
+  s.source = std::move(source.image), s.target = std::move(target.image);
   o.source_image = s.source.get(), o.target_image = s.target.get();
   o.fill = s.source || s.target ? Fill::texture : a.color_by.empty() ? Fill::flat : Fill::color_by;
   const RgbaImage* first = s.source ? s.source.get() : s.target.get();

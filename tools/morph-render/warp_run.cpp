@@ -16,6 +16,7 @@
 #include "formats/png_image.h"
 #include "formats/video_writer.h"
 #include "tools/common/input_context.h"
+#include "tools/common/parse_size.h"
 #include "tools/common/progress_bar.h"
 #include "tools/morph-render/format_value.h"
 #include "tools/morph-render/sheet_layout.h"
