@@ -27,9 +27,9 @@ endfunction()
 
 morphkit_test_executable(core_tests DIRS core LIBS morphkit::core)
 # The image decoder tests write their PNG and JPEG files with libpng and libjpeg-turbo; the
-# encode_bgr_png() tests hand it OpenCV matrices.
+# encode_bgr_png() tests hand it OpenCV matrices; the textured glTF is read back with tinygltf.
 morphkit_test_executable(formats_tests DIRS formats LIBS morphkit::formats morphkit::core
-  morphkit_image_codecs morphkit_opencv)
+  morphkit_image_codecs morphkit_opencv TinyGLTF::TinyGLTF)
 # The tool tests parse argument lists with each tool's own code (tools/<tool>/*.cpp, main.cpp aside).
 get_property(tool_libraries GLOBAL PROPERTY MORPHKIT_TOOL_LIBRARIES)
 morphkit_test_executable(tools_tests DIRS tools LIBS ${tool_libraries} morphkit_tools_common

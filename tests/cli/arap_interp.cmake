@@ -79,20 +79,60 @@ cli_test(${ai} "-v explains on stderr, not stdout"
   ARGS ${A}/bar_270.json -v -o @OUT@/frames.json STDERR any
   STDERR_REGEX "arap-interp: rotations: total" STDOUT empty)
 
-# --- glTF: valid by the Khronos glTF-Validator (skipped when node or gltf-validator is missing:
-#     npm install --prefix <build>/npm gltf-validator)
-foreach(case "bar_270.json;m.gltf" "bar_270.json;m.glb" "human_airplane_png.json;h.gltf")
+# --- glTF: valid by the Khronos glTF-Validator, 0 errors and 0 warnings (skipped when node or
+#     gltf-validator is missing: npm install --prefix <build>/npm gltf-validator). Every glTF the
+#     CLI tests write is here: plain and textured (source, target or both).
+set(S ${PROJECT_SOURCE_DIR}/testdata/silhouettes)
+set(both "--source-image ${S}/human_texture.png --target-image ${S}/airplane_texture.png")
+foreach(case "bar_270.json|m.gltf|" "bar_270.json|m.glb|" "human_airplane_png.json|h.gltf|"
+    "human_airplane.json|d.glb|" "human_airplane_png.json|t.glb|${both}"
+    "human_airplane_png.json|t.gltf|${both} --image-frame 128x128"
+    "human_airplane_png.json|s.glb|--source-image ${S}/human_texture.png"
+    "human_airplane_png.json|a.glb|--target-image ${S}/airplane_texture.png --image-frame 128x128")
+  string(REPLACE "|" ";" case "${case}")
   list(GET case 0 mesh)
   list(GET case 1 out)
+  list(GET case 2 extra)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${ai}/gltf-${out})
-  add_test(NAME "cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator"
+  set(name "cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator")
+  if(extra)
+    set(name "${name} (textured)")
+  endif()
+  add_test(NAME "${name}"
     COMMAND sh -c "command -v node >/dev/null || { echo 'node not found: skipped'; exit 77; }; \
 mkdir -p '${work}' && '${cli_bin}/arap-interp' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
---frames 24 --gltf '${work}/${out}' -o /dev/null && \
+--frames 24 --gltf '${work}/${out}' ${extra} -o /dev/null && \
 node '${PROJECT_SOURCE_DIR}/scripts/validate-gltf.mjs' '${work}/${out}'")
-  set_tests_properties("cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator" PROPERTIES
+  set_tests_properties("${name}" PROPERTIES
     LABELS "cli;${ai}" SKIP_RETURN_CODE 77 ENVIRONMENT "MORPHKIT_NPM_DIR=${PROJECT_BINARY_DIR}/npm")
 endforeach()
+
+# --- textures in the OBJ files, y up by default, --pixel-frame keeps the pixels
+cli_test(${ai} "OBJ sequence of a silhouette mesh: y up, vt and mtllib agree with v and f"
+  ARGS ${A}/human_airplane_png.json --frames 3 --obj-sequence @OUT@/seq -o @OUT@/frames.json
+       --source-image @DATA@/silhouettes/human_texture.png
+  FILES @OUT@/seq/morph.mtl @OUT@/seq/frame_0002.obj
+  CHECK1 obj @OUT@/seq/frame_0000.obj --mesh ${A}/human_airplane_png.json --flip-y
+         --uv-frame 128x128 --mtllib morph.mtl
+  CHECK2 obj @OUT@/seq/frame_0002.obj --mesh ${A}/human_airplane_png.json --side target
+         --flip-y --uv-frame 128x128 --mtllib morph.mtl)
+cli_test(${ai} "--pixel-frame: OBJ files keep the silhouettes' y-down pixels"
+  ARGS ${A}/human_airplane_png.json --frames 3 --obj-sequence @OUT@/seq --pixel-frame
+       -o @OUT@/frames.json
+  CHECK1 obj @OUT@/seq/frame_0000.obj --mesh ${A}/human_airplane_png.json)
+cli_test(${ai} "textured glTF and OBJ: identical bytes on a second run"
+  ARGS ${A}/human_airplane_png.json --frames 5 --gltf @OUT@/m.glb --obj-sequence @OUT@/seq
+       --source-image @DATA@/silhouettes/human_texture.png
+       --target-image @DATA@/silhouettes/airplane_texture.png -o @OUT@/frames.json
+  REPEAT @OUT@/m.glb @OUT@/seq/frame_0003.obj @OUT@/seq/morph.mtl)
+cli_test(${ai} "a texture that does not cover the mesh: exit 3, nothing written" RC 3 OUT_EMPTY
+  ARGS ${A}/human_airplane_png.json --gltf @OUT@/m.glb --obj-sequence @OUT@/seq
+       --picture @OUT@/r.png --source-image @DATA@/silhouettes/human_texture.png
+       --image-frame 64x64 -o @OUT@/frames.json
+  STDERR_REGEX "human_texture\\.png: 128x128 image does not cover the mesh: vertex [0-9]+.*--image-frame")
+cli_test(${ai} "usage: a texture without --gltf or --obj-sequence" RC 2
+  ARGS ${A}/human_airplane_png.json --source-image @DATA@/silhouettes/human_texture.png
+  STDERR_REGEX "needs --gltf or --obj-sequence")
 
 # --- bad input: exit 3, one line naming the file, no output file
 foreach(bad flipped degenerate mismatched malformed)

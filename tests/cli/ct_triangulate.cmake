@@ -70,9 +70,14 @@ cli_test(${ct} "silhouette images (PNG) with every output"
        --report @OUT@/report.json --picture @OUT@/meshes.png
   FILES @OUT@/mesh.json @OUT@/m_source.obj @OUT@/m_target.obj @OUT@/report.json @OUT@/meshes.png
   CHECK1 mesh @OUT@/mesh.json --input-vertices 64
-  CHECK2 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json --side source
-  CHECK3 obj @OUT@/m_target.obj --mesh @OUT@/mesh.json --side target
+  CHECK2 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json --side source --flip-y
+  CHECK3 obj @OUT@/m_target.obj --mesh @OUT@/mesh.json --side target --flip-y
   CHECK4 report @OUT@/report.json correspondence.vertices=64)
+cli_test(${ct} "--pixel-frame: OBJ files keep the silhouettes' y-down pixels"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 64 -o @OUT@/mesh.json --obj @OUT@/m
+       --pixel-frame
+  CHECK1 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json --side source
+  CHECK2 obj @OUT@/m_target.obj --mesh @OUT@/mesh.json --side target)
 cli_test(${ct} "--obj PREFIX ending in / names the files source.obj and target.obj"
   ARGS ${P}/square.json ${P}/quad.json -o @OUT@/mesh.json --obj @OUT@/
   FILES @OUT@/source.obj @OUT@/target.obj

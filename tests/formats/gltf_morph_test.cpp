@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "formats/format_error.h"
+#include "formats/format_number.h"
 #include "formats/format_test_support.h"
 #include "formats/random_morph.h"
 
@@ -97,12 +98,12 @@ const Json& primitive(const Gltf& g) { return g.json["meshes"][0]["primitives"][
 
 // Checks every accessor of `g` against the morph.
 void check_morph(const Gltf& g, const MorphFrames& m, const GltfMorphOptions& o) {
-  const double flip = o.y_down ? -1 : 1;
+  const double flip = o.frame.flip_y ? -1 : 1;
   const Json& p = primitive(g);
   CHECK(p["mode"] == 4);  // triangles
   std::vector<std::uint32_t> indices;
   for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
-    for (const int k : o.y_down ? std::vector<int>{0, 2, 1} : std::vector<int>{0, 1, 2}) {
+    for (const int k : o.frame.flip_y ? std::vector<int>{0, 2, 1} : std::vector<int>{0, 1, 2}) {
       indices.push_back(static_cast<std::uint32_t>(m.triangles(f, k)));
     }
   }
@@ -119,13 +120,13 @@ void check_morph(const Gltf& g, const MorphFrames& m, const GltfMorphOptions& o)
     CHECK(position[3 * i + 1] == static_cast<float>(flip * m.source(i, 1)));
     CHECK(position[3 * i + 2] == 0.f);
     const double x = m.source(i, 0), y = m.source(i, 1);
-    if (o.image_width > 0) {
-      CHECK(uv[2 * i] == static_cast<float>(x / o.image_width));
-      CHECK(uv[2 * i + 1] == static_cast<float>(y / o.image_height));
+    if (o.source.frame_width > 0) {  // pixel centres at texel centres
+      CHECK(uv[2 * i] == static_cast<float>((x + 0.5) / o.source.frame_width));
+      CHECK(uv[2 * i + 1] == static_cast<float>((y + 0.5) / o.source.frame_height));
     } else {
       CHECK(uv[2 * i] == Approx((x - lo.x()) / (hi.x() - lo.x())).margin(1e-6));
       CHECK(uv[2 * i + 1] ==
-            Approx(o.y_down ? (y - lo.y()) / (hi.y() - lo.y()) : (hi.y() - y) / (hi.y() - lo.y()))
+            Approx(o.frame.flip_y ? (y - lo.y()) / (hi.y() - lo.y()) : (hi.y() - y) / (hi.y() - lo.y()))
                 .margin(1e-6));
     }
   }
@@ -168,6 +169,15 @@ void check_morph(const Gltf& g, const MorphFrames& m, const GltfMorphOptions& o)
     CHECK(times[k] == static_cast<float>(k * o.seconds_per_frame));
     for (std::size_t j = 0; j < nk; ++j) CHECK(w[k * nk + j] == (j == k ? 1.f : 0.f));
   }
+  CHECK(g.json["meshes"][0]["name"] == "morph");
+  CHECK(animation["name"] == "morph");
+  const Json& extras = g.json["meshes"][0]["extras"];
+  REQUIRE(extras["targetNames"].size() == nk);
+  REQUIRE(extras["frame_times"].size() == nk);
+  for (std::size_t k = 0; k < nk; ++k) {
+    CHECK(extras["frame_times"][k].get<double>() == m.frames[k].t);
+    CHECK(extras["targetNames"][k] == "t=" + format_number(m.frames[k].t));
+  }
   CHECK(g.json["materials"][0]["doubleSided"] == true);
   CHECK(g.json["scenes"][0]["nodes"] == Json::array({0}));
   CHECK(g.json["nodes"][0]["mesh"] == 0);
@@ -197,8 +207,8 @@ TEST_CASE("write_gltf_morph: every accessor holds the morph, in JSON and binary 
     const MorphFrames m = random_morph(seed, seed % 2 == 1);
     GltfMorphOptions o;
     o.seconds_per_frame = 0.25 + 0.01 * seed;
-    o.y_down = seed % 2 == 0;
-    if (seed >= 22) o.image_width = 2000, o.image_height = 1000;
+    o.frame.flip_y = seed % 2 == 0;
+    if (seed >= 22) o.source.frame_width = 2000, o.source.frame_height = 1000;
     INFO("seed " << seed);
     test::ScratchDir dir;
     write_gltf_morph(dir.path("m.gltf"), m, o);

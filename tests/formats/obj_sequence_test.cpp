@@ -122,3 +122,21 @@ TEST_CASE("write_obj_sequence: a frame write_obj refuses stops the sequence, no 
   CHECK_THROWS_AS(write_obj_sequence(dir.path("other"), m), InvalidInput);
   CHECK(std::filesystem::is_empty(dir.path("other")));
 }
+
+TEST_CASE("write_obj_sequence: a texture gives DIR/morph.mtl naming it relative to DIR") {
+  test::ScratchDir dir;
+  test::write_file(dir.path("images/skin.png"), "not read");
+  const MorphFrames m = random_morph(7, false);
+  ObjOptions o;
+  o.uv = Points2::Constant(m.source.rows(), 2, 0.5);
+  write_obj_sequence(dir.path("seq"), m, o, dir.path("images/../images/skin.png"));
+  CHECK(test::read_file(dir.path("seq/morph.mtl")).find("\nmap_Kd ../images/skin.png\n") !=
+        std::string::npos);
+  for (const char* name : {"seq/frame_0000.obj", "seq/frame_0003.obj"}) {
+    const std::string obj = test::read_file(dir.path(name));
+    INFO(name);
+    CHECK(obj.find("\nmtllib morph.mtl\n") != std::string::npos);
+    CHECK(obj.find("\nvt 0.5 0.5\n") != std::string::npos);
+    CHECK(obj.find("\nusemtl texture\nf ") != std::string::npos);
+  }
+}

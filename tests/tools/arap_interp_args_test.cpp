@@ -108,3 +108,19 @@ TEST_CASE("arap-interp args: the report names each method as the command line sp
     CHECK(interpolation_method_name(parse({kMesh, "--method", name}).arap.method) == name);
   }
 }
+
+TEST_CASE("arap-interp args: textures and frames of the mesh files") {
+  const std::string texture = MORPHKIT_TESTDATA_DIR "/silhouettes/human_texture.png";
+  const Args plain = parse({kMesh});
+  CHECK(plain.source_image.empty());
+  CHECK(plain.image_frame.empty());
+  CHECK_FALSE(plain.pixel_frame);
+  const Args a = parse({kMesh, "--gltf", "m.glb", "--source-image", texture, "--target-image",
+                        texture, "--image-frame", "64x32", "--pixel-frame"});
+  CHECK(a.source_image == texture);
+  CHECK(a.target_image == texture);
+  CHECK(a.image_frame == "64x32");
+  CHECK(a.pixel_frame);
+  CHECK(usage({kMesh, "--source-image", texture}, "needs --gltf or --obj-sequence") == "");
+  CHECK(usage({kMesh, "--gltf", "m.glb", "--image-frame", "64"}, "--image-frame") == "");
+}

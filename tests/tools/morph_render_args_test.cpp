@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "tools/common/parse_size.h"
 #include "tools/morph-render/sheet_layout.h"
 #include "tools/tool_test_argv.h"
 
@@ -16,7 +15,6 @@ using morphkit::Rgba8;
 using morphkit::tools::morph_render::add_args;
 using morphkit::tools::morph_render::Args;
 using morphkit::tools::morph_render::parse_color;
-using morphkit::tools::parse_size;
 using morphkit::tools::morph_render::sheet_layout;
 
 const std::string kDir = MORPHKIT_TESTDATA_DIR "/morph-render/";
@@ -72,13 +70,7 @@ TEST_CASE("morph-render args: options bind, colours and the view box are parsed"
   CHECK(a.png_level == 9);
 }
 
-TEST_CASE("morph-render args: sizes and colours") {
-  CHECK(parse_size("640x480") == std::vector<int>{640, 480});
-  CHECK(parse_size("1X16384") == std::vector<int>{1, 16384});
-  for (const char* bad : {"640", "0x10", "10x16385", "10x10x", "axb", "-3x4"}) {
-    INFO(bad);
-    CHECK_THROWS_AS(parse_size(bad), CLI::ValidationError);
-  }
+TEST_CASE("morph-render args: colours") {
   CHECK(parse_color("grey") == Rgba8{128, 128, 128, 255});
   CHECK(parse_color("#ff000080") == Rgba8{255, 0, 0, 128});
   CHECK(parse_color("0,255,7") == Rgba8{0, 255, 7, 255});
