@@ -47,10 +47,6 @@ echo "demo: ct-triangulate $source_shape $target_shape"
 echo "demo: ct-refine"
 "$b/ct-refine" "$out/mesh.json" -o "$out/refined.json" --report "$out/refine.json" \
   --picture "$out/refined.png"
-echo "demo: arap-interp ($frames frames)"
-"$b/arap-interp" "$out/refined.json" --frames "$frames" --ease smoothstep -o "$out/frames.json" \
-  --report "$out/interp.json" --gltf "$out/morph.glb" --picture "$out/rotations.png"
-
 # The silhouettes' pixel frame, onto which textures of another size are scaled.
 frame=$(python3 - "$source_shape" <<'PY'
 import struct, sys
@@ -64,11 +60,17 @@ else:  # PGM: magic, width, height (comments skipped)
 print(f"{w}x{h}")
 PY
 )
-look=(--color-by rotation)
+textures=()
 if [[ -n $source_texture ]]; then
-  look=(--source-image "$source_texture" --target-image "${target_texture:-$source_texture}"
-        --image-frame "$frame")
+  textures=(--source-image "$source_texture" --target-image "${target_texture:-$source_texture}"
+            --image-frame "$frame")
 fi
+echo "demo: arap-interp ($frames frames)"
+"$b/arap-interp" "$out/refined.json" --frames "$frames" --ease smoothstep -o "$out/frames.json" \
+  --report "$out/interp.json" --gltf "$out/morph.glb" "${textures[@]}" --picture "$out/rotations.png"
+
+look=(--color-by rotation)
+((${#textures[@]} == 0)) || look=("${textures[@]}")
 echo "demo: morph-render (${look[*]})"
 "$b/morph-render" "$out/frames.json" "${look[@]}" --size 512x512 -o "$out/frames/frame_%04d.png" \
   --sheet "$out/contact_sheet.png" --sheet-frames 8 --sheet-columns 4 --video "$out/morph.gif"
@@ -91,8 +93,8 @@ cat <<EOF2
 demo: outputs in $out/
   contact_sheet.png        8 frames of the morph with their t
   frames/frame_NNNN.png    every frame (RGBA, 512x512); morph.gif the same as a GIF
-  morph.glb                glTF 2.0 morph animation (Blender, three.js, any glTF viewer)
-  mesh.json, refined.json  compatible meshes (docs/formats.md); source.obj, target.obj
+  morph.glb                glTF 2.0 morph animation, textured (Blender, three.js, any viewer)
+  mesh.json, refined.json  compatible meshes (docs/formats.md); source.obj, target.obj (y up)
   frames.json              morph-frames JSON
   meshes.png, refined.png, rotations.png   pictures of the meshes and rotation angles
   triangulate.json, refine.json, interp.json   reports

@@ -5,7 +5,8 @@
 #   scripts/render-glb-preview.sh IN.glb OUT.png --frame WxH [--times S,S,...] [--cell N]
 #                                 [--reference FRAME.png]
 # --frame: the mesh's pixel frame shown (the silhouettes'); --times: seconds into the animation
-# (default 0); --cell: pixels per picture (default 256); --reference: also print
+# (default 0); --cell: pixels per picture, 160 to 2048 (default 256; headless Chromium draws a
+# shorter window only in part); --reference: also print
 # "psnr <dB> pixels <n>", the first picture against a morph-render frame of the same size (RGBA,
 # `--view image --size NxN`) over the pixels that are opaque in it.
 # Needs Debian's chromium and three.js from npm (installed into $MORPHKIT_NPM_DIR, default
@@ -29,6 +30,8 @@ while (($#)); do
   shift 2
 done
 [[ $frame =~ ^[0-9]+x[0-9]+$ ]] || { echo "render-glb-preview: --frame WxH is required" >&2; exit 2; }
+[[ $cell =~ ^[0-9]+$ ]] && ((cell >= 160 && cell <= 2048)) ||
+  { echo "render-glb-preview: --cell must be in 160..2048" >&2; exit 2; }
 [[ -f $in ]] || { echo "render-glb-preview: $in: no such file" >&2; exit 3; }
 chromium=$(command -v chromium || command -v chromium-browser || true)
 if [[ -z $chromium ]]; then
