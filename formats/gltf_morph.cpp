@@ -208,12 +208,13 @@ void write_gltf_morph(const std::string& path, const MorphFrames& m,
   mesh.name = "morph";
   mesh.weights.assign(nk, 0.0);
   mesh.weights[0] = 1.0;
-  mesh.extras = tinygltf::Value(tinygltf::Value::Object{
-      {"targetNames", tinygltf::Value(target_names)},
-      {"frame_times", tinygltf::Value(frame_times)}});
+  mesh.extras =
+      tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(target_names)},
+                                              {"frame_times", tinygltf::Value(frame_times)}});
 
   if (first.image) {
-    primitive.material = textured_material(model, b, *first.image, target_only ? "target" : "source", false);
+    primitive.material =
+        textured_material(model, b, *first.image, target_only ? "target" : "source", false);
   } else {
     tinygltf::Material material;
     material.name = "shape";
@@ -231,7 +232,8 @@ void write_gltf_morph(const std::string& path, const MorphFrames& m,
     for (std::size_t i = 0; i < nv; ++i) front[3 * i + 2] = dz;
     for (std::size_t i = 0; i < nv; ++i) colour.insert(colour.end(), {1.f, 1.f, 1.f, 0.f});
     layer.attributes["POSITION"] = b.vec(front, TINYGLTF_TYPE_VEC3, 3, true);
-    layer.attributes["TEXCOORD_0"] = b.vec(uvs(m.target, options.target, frame), TINYGLTF_TYPE_VEC2, 2);
+    layer.attributes["TEXCOORD_0"] =
+        b.vec(uvs(m.target, options.target, frame), TINYGLTF_TYPE_VEC2, 2);
     layer.attributes["COLOR_0"] = b.vec(colour, TINYGLTF_TYPE_VEC4, 4);
     for (std::size_t k = 0; k < nk; ++k) {
       const float t = static_cast<float>(m.frames[k].t);

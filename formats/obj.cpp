@@ -7,8 +7,7 @@
 
 namespace morphkit {
 
-void write_obj(std::ostream& out, const Points2& V, const Triangles& F,
-               const ObjOptions& options) {
+void write_obj(std::ostream& out, const Points2& V, const Triangles& F, const ObjOptions& options) {
   if (!V.array().isFinite().all()) throw InvalidInput("write_obj: non-finite vertex coordinate");
   if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= V.rows())) {
     throw InvalidInput("write_obj: triangle vertex index out of range");

@@ -11,8 +11,8 @@
 
 namespace morphkit {
 
-void write_obj_sequence(const std::string& dir, const MorphFrames& morph,
-                        const ObjOptions& options, const std::string& texture) {
+void write_obj_sequence(const std::string& dir, const MorphFrames& morph, const ObjOptions& options,
+                        const std::string& texture) {
   namespace fs = std::filesystem;
   std::error_code error;
   fs::create_directories(dir, error);

@@ -85,7 +85,9 @@ std::vector<T> values(const Gltf& g, const Json& index) {
   const Json& a = g.json["accessors"][index.get<std::size_t>()];
   const Json& view = g.json["bufferViews"][a["bufferView"].get<int>()];
   const std::string type = a["type"];
-  const std::size_t n = a["count"].get<std::size_t>() * (type == "VEC3" ? 3 : type == "VEC2" ? 2 : 1);
+  const std::size_t n = a["count"].get<std::size_t>() * (type == "VEC3"   ? 3
+                                                         : type == "VEC2" ? 2
+                                                                          : 1);
   const std::size_t offset = view.value("byteOffset", 0u) + a.value("byteOffset", 0u);
   REQUIRE(view["byteLength"].get<std::size_t>() == n * sizeof(T));
   REQUIRE(offset + n * sizeof(T) <= g.buffer.size());
@@ -125,9 +127,9 @@ void check_morph(const Gltf& g, const MorphFrames& m, const GltfMorphOptions& o)
       CHECK(uv[2 * i + 1] == static_cast<float>((y + 0.5) / o.source.frame_height));
     } else {
       CHECK(uv[2 * i] == Approx((x - lo.x()) / (hi.x() - lo.x())).margin(1e-6));
-      CHECK(uv[2 * i + 1] ==
-            Approx(o.frame.flip_y ? (y - lo.y()) / (hi.y() - lo.y()) : (hi.y() - y) / (hi.y() - lo.y()))
-                .margin(1e-6));
+      CHECK(uv[2 * i + 1] == Approx(o.frame.flip_y ? (y - lo.y()) / (hi.y() - lo.y())
+                                                   : (hi.y() - y) / (hi.y() - lo.y()))
+                                 .margin(1e-6));
     }
   }
   const Json& pos = g.json["accessors"][p["attributes"]["POSITION"].get<int>()];

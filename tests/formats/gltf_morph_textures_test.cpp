@@ -219,7 +219,8 @@ TEST_CASE("write_gltf_morph: the two layers compose morph-render's middle frame 
   viewer.fill = Fill::texture;
   viewer.source_image = &source_file, viewer.target_image = &target_file;
   const MorphRenderer composed(
-      F, image_points(floats(g, a.attributes.at("TEXCOORD_0")), source_file.width, source_file.height),
+      F,
+      image_points(floats(g, a.attributes.at("TEXCOORD_0")), source_file.width, source_file.height),
       image_points(floats(g, b.attributes.at("TEXCOORD_0")), target_file.width, target_file.height),
       {}, viewer);
   const RgbaImage shown = composed.render(frame, alpha);
@@ -232,16 +233,14 @@ TEST_CASE("write_gltf_morph: the two layers compose morph-render's middle frame 
   const MorphRenderer renderer(m.triangles, m.source, m.target, {}, r);
   const RgbaImage expected = renderer.render(m.frames[middle].vertices, m.frames[middle].t);
   long inside = 0;
-  const double db = test::psnr(shown, expected, [&](int x, int y) {
-    return expected.at(x, y).a == 255 && ++inside;
-  });
+  const double db = test::psnr(
+      shown, expected, [&](int x, int y) { return expected.at(x, y).a == 255 && ++inside; });
   INFO("PSNR " << db << " dB over " << inside << " pixels");
   CHECK(inside > 10000);
   CHECK(db >= 40);
   // A viewer that does not morph COLOR_0 shows the source layer alone: far from the dissolve.
-  const double source_only = test::psnr(composed.render(frame, 0.0), expected, [&](int x, int y) {
-    return expected.at(x, y).a == 255;
-  });
+  const double source_only = test::psnr(composed.render(frame, 0.0), expected,
+                                        [&](int x, int y) { return expected.at(x, y).a == 255; });
   INFO("source layer alone: PSNR " << source_only << " dB");
   CHECK(source_only < 30);
 }

@@ -27,11 +27,11 @@ struct Args {
   Ease ease = Ease::linear;         ///< --ease: smoothstep maps t to 3 t^2 - 2 t^3
   std::string obj_dir;              ///< --obj-sequence: DIR/frame_0000.obj ...; "" writes none
   std::string gltf;                 ///< --gltf: .gltf or .glb; "" writes none
-  std::string source_image;  ///< --source-image: texture of the source mesh; "" none
-  std::string target_image;  ///< --target-image: texture of the target mesh; "" none
-  std::string image_frame;   ///< --image-frame WxH: the mesh's pixel frame; "" = each image's size
-  bool pixel_frame = false;  ///< --pixel-frame: OBJ files keep a silhouette's y-down pixels
-  std::string report;               ///< --report: metrics JSON; "" writes none
+  std::string source_image;         ///< --source-image: texture of the source mesh; "" none
+  std::string target_image;         ///< --target-image: texture of the target mesh; "" none
+  std::string image_frame;    ///< --image-frame WxH: the mesh's pixel frame; "" = each image's size
+  bool pixel_frame = false;   ///< --pixel-frame: OBJ files keep a silhouette's y-down pixels
+  std::string report;         ///< --report: metrics JSON; "" writes none
   std::string picture;        ///< --picture: PNG of 5 frames coloured by rotation; "" writes none
   bool no_rotations = false;  ///< --no-rotations: omit the per-frame "rotations"
   int verbosity = 0;

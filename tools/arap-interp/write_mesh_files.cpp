@@ -34,7 +34,9 @@ void write_mesh_files(const Args& a, const MorphFrames& morph, const MeshProvena
                                    t.frame_height);
     }
     write_obj_sequence(a.obj_dir, morph, obj,
-                       !t.image ? "" : use_target ? a.target_image : a.source_image);
+                       !t.image     ? ""
+                       : use_target ? a.target_image
+                                    : a.source_image);
   }
 }
 
