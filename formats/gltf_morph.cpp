@@ -155,6 +155,34 @@ int textured_material(tinygltf::Model& model, Builder& b, const RgbaImage& image
   return static_cast<int>(model.materials.size()) - 1;
 }
 
+// The target layer of the cross-dissolve: `source_layer` 1e-3 of the source's size in front, the
+// target image at the target's UVs, blended with opacity COLOR_0.a = frame i's t at frame i.
+tinygltf::Primitive target_layer(tinygltf::Model& model, Builder& b,
+                                 const tinygltf::Primitive& source_layer,
+                                 const std::vector<float>& base, const MorphFrames& m,
+                                 const GltfMorphOptions& options) {
+  const std::size_t nv = base.size() / 3;
+  tinygltf::Primitive layer = source_layer;
+  const Eigen::RowVector2d extent = m.source.colwise().maxCoeff() - m.source.colwise().minCoeff();
+  std::vector<float> front = base, colour;
+  for (std::size_t i = 0; i < nv; ++i)
+    front[3 * i + 2] = static_cast<float>(1e-3 * extent.maxCoeff());
+  for (std::size_t i = 0; i < nv; ++i) colour.insert(colour.end(), {1.f, 1.f, 1.f, 0.f});
+  layer.attributes["POSITION"] = b.vec(front, TINYGLTF_TYPE_VEC3, 3, true);
+  layer.attributes["TEXCOORD_0"] =
+      b.vec(uvs(m.target, options.target, options.frame), TINYGLTF_TYPE_VEC2, 2);
+  layer.attributes["COLOR_0"] = b.vec(colour, TINYGLTF_TYPE_VEC4, 4);
+  for (std::size_t k = 0; k < m.frames.size(); ++k) {
+    const float t = static_cast<float>(m.frames[k].t);
+    for (std::size_t i = 0; i < nv; ++i) {
+      colour[4 * i] = colour[4 * i + 1] = colour[4 * i + 2] = 0.f, colour[4 * i + 3] = t;
+    }
+    layer.targets[k]["COLOR_0"] = b.vec(colour, TINYGLTF_TYPE_VEC4, 4);
+  }
+  layer.material = textured_material(model, b, *options.target.image, "target", true);
+  return layer;
+}
+
 }  // namespace
 
 void write_gltf_morph(const std::string& path, const MorphFrames& m,
@@ -225,25 +253,7 @@ void write_gltf_morph(const std::string& path, const MorphFrames& m,
   }
   mesh.primitives.push_back(primitive);
   if (options.source.image && options.target.image) {
-    tinygltf::Primitive layer = primitive;
-    const Eigen::RowVector2d extent = m.source.colwise().maxCoeff() - m.source.colwise().minCoeff();
-    const float dz = static_cast<float>(1e-3 * extent.maxCoeff());
-    std::vector<float> front = base, colour;
-    for (std::size_t i = 0; i < nv; ++i) front[3 * i + 2] = dz;
-    for (std::size_t i = 0; i < nv; ++i) colour.insert(colour.end(), {1.f, 1.f, 1.f, 0.f});
-    layer.attributes["POSITION"] = b.vec(front, TINYGLTF_TYPE_VEC3, 3, true);
-    layer.attributes["TEXCOORD_0"] =
-        b.vec(uvs(m.target, options.target, frame), TINYGLTF_TYPE_VEC2, 2);
-    layer.attributes["COLOR_0"] = b.vec(colour, TINYGLTF_TYPE_VEC4, 4);
-    for (std::size_t k = 0; k < nk; ++k) {
-      const float t = static_cast<float>(m.frames[k].t);
-      for (std::size_t i = 0; i < nv; ++i) {
-        colour[4 * i] = colour[4 * i + 1] = colour[4 * i + 2] = 0.f, colour[4 * i + 3] = t;
-      }
-      layer.targets[k]["COLOR_0"] = b.vec(colour, TINYGLTF_TYPE_VEC4, 4);
-    }
-    layer.material = textured_material(model, b, *options.target.image, "target", true);
-    mesh.primitives.push_back(layer);
+    mesh.primitives.push_back(target_layer(model, b, primitive, base, m, options));
   }
   model.meshes.push_back(mesh);
 

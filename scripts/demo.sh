@@ -67,7 +67,8 @@ if [[ -n $source_texture ]]; then
 fi
 echo "demo: arap-interp ($frames frames)"
 "$b/arap-interp" "$out/refined.json" --frames "$frames" --ease smoothstep -o "$out/frames.json" \
-  --report "$out/interp.json" --gltf "$out/morph.glb" "${textures[@]}" --picture "$out/rotations.png"
+  --report "$out/interp.json" --gltf "$out/morph.glb" "${textures[@]}" \
+  --picture "$out/rotations.png"
 
 look=(--color-by rotation)
 ((${#textures[@]} == 0)) || look=("${textures[@]}")

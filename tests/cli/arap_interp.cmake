@@ -73,15 +73,16 @@ cli_test(${ai} "--picture: frames coloured by rotation"
   ARGS ${A}/human_airplane_png.json --frames 9 --picture @OUT@/rotations.png -o @OUT@/frames.json
   FILES @OUT@/rotations.png)
 cli_test(${ai} "deterministic: identical bytes on a second run"
-  ARGS ${A}/human_airplane.json --frames 7 --gltf @OUT@/m.glb --obj-sequence @OUT@/seq
-  REPEAT @STDOUT@ @OUT@/m.glb @OUT@/seq/frame_0003.obj)
+  ARGS ${A}/human_airplane.json --frames 7 --obj-sequence @OUT@/seq
+  REPEAT @STDOUT@ @OUT@/seq/frame_0003.obj)
 cli_test(${ai} "-v explains on stderr, not stdout"
   ARGS ${A}/bar_270.json -v -o @OUT@/frames.json STDERR any
   STDERR_REGEX "arap-interp: rotations: total" STDOUT empty)
 
 # --- glTF: valid by the Khronos glTF-Validator, 0 errors and 0 warnings (skipped when node or
-#     gltf-validator is missing: npm install --prefix <build>/npm gltf-validator). Every glTF the
-#     CLI tests write is here: plain and textured (source, target or both).
+#     gltf-validator is missing: npm install --prefix <build>/npm gltf-validator), and the same
+#     bytes from a second run. Every glTF the CLI tests write is here: plain and textured (source,
+#     target or both).
 set(S ${PROJECT_SOURCE_DIR}/testdata/silhouettes)
 set(both "--source-image ${S}/human_texture.png --target-image ${S}/airplane_texture.png")
 foreach(case "bar_270.json|m.gltf|" "bar_270.json|m.glb|" "human_airplane_png.json|h.gltf|"
@@ -94,14 +95,18 @@ foreach(case "bar_270.json|m.gltf|" "bar_270.json|m.glb|" "human_airplane_png.js
   list(GET case 1 out)
   list(GET case 2 extra)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${ai}/gltf-${out})
-  set(name "cli: ${ai}: glTF ${out} from ${mesh} passes glTF-Validator")
+  set(name "cli: ${ai}: glTF ${out} from ${mesh} is deterministic and passes glTF-Validator")
   if(extra)
     set(name "${name} (textured)")
   endif()
   add_test(NAME "${name}"
-    COMMAND sh -c "command -v node >/dev/null || { echo 'node not found: skipped'; exit 77; }; \
-mkdir -p '${work}' && '${cli_bin}/arap-interp' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
+    COMMAND sh -c "mkdir -p '${work}' && \
+'${cli_bin}/arap-interp' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
 --frames 24 --gltf '${work}/${out}' ${extra} -o /dev/null && \
+'${cli_bin}/arap-interp' '${PROJECT_SOURCE_DIR}/testdata/arap-interp/${mesh}' \
+--frames 24 --gltf '${work}/again-${out}' ${extra} -o /dev/null && \
+cmp '${work}/${out}' '${work}/again-${out}' || exit 1; \
+command -v node >/dev/null || { echo 'node not found: skipped'; exit 77; }; \
 node '${PROJECT_SOURCE_DIR}/scripts/validate-gltf.mjs' '${work}/${out}'")
   set_tests_properties("${name}" PROPERTIES
     LABELS "cli;${ai}" SKIP_RETURN_CODE 77 ENVIRONMENT "MORPHKIT_NPM_DIR=${PROJECT_BINARY_DIR}/npm")
@@ -120,11 +125,10 @@ cli_test(${ai} "--pixel-frame: OBJ files keep the silhouettes' y-down pixels"
   ARGS ${A}/human_airplane_png.json --frames 3 --obj-sequence @OUT@/seq --pixel-frame
        -o @OUT@/frames.json
   CHECK1 obj @OUT@/seq/frame_0000.obj --mesh ${A}/human_airplane_png.json)
-cli_test(${ai} "textured glTF and OBJ: identical bytes on a second run"
-  ARGS ${A}/human_airplane_png.json --frames 5 --gltf @OUT@/m.glb --obj-sequence @OUT@/seq
-       --source-image @DATA@/silhouettes/human_texture.png
-       --target-image @DATA@/silhouettes/airplane_texture.png -o @OUT@/frames.json
-  REPEAT @OUT@/m.glb @OUT@/seq/frame_0003.obj @OUT@/seq/morph.mtl)
+cli_test(${ai} "textured OBJ: identical bytes on a second run"
+  ARGS ${A}/human_airplane_png.json --frames 5 --obj-sequence @OUT@/seq
+       --source-image @DATA@/silhouettes/human_texture.png -o @OUT@/frames.json
+  REPEAT @OUT@/seq/frame_0003.obj @OUT@/seq/morph.mtl)
 cli_test(${ai} "a texture that does not cover the mesh: exit 3, nothing written" RC 3 OUT_EMPTY
   ARGS ${A}/human_airplane_png.json --gltf @OUT@/m.glb --obj-sequence @OUT@/seq
        --picture @OUT@/r.png --source-image @DATA@/silhouettes/human_texture.png

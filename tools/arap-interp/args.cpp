@@ -7,9 +7,9 @@
 
 #include "core/geometry/smoothstep.h"
 #include "core/posture/scoped_fp_traps_off.h"
+#include "tools/common/add_texture_options.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
-#include "tools/common/parse_size.h"
 #include "tools/common/require_one_dash.h"
 #include "tools/common/verbosity_flag.h"
 
@@ -136,19 +136,7 @@ void add_args(CLI::App& app, Args& a) {
   app.add_option("--gltf", a.gltf, "Also write a glTF 2.0 morph animation (.gltf or .glb)")
       ->type_name("FILE")
       ->check(output_file());
-  app.add_option("--source-image", a.source_image,
-                 "Texture of the source mesh, embedded in --gltf and named by --obj-sequence")
-      ->type_name("FILE")
-      ->check(input_file());
-  app.add_option("--target-image", a.target_image,
-                 "Texture of the target mesh; with --source-image the glTF cross-dissolves")
-      ->type_name("FILE")
-      ->check(input_file());
-  app.add_option("--image-frame", a.image_frame,
-                 "Size of the mesh's pixel frame (the silhouettes'); textures of another size are "
-                 "scaled onto it")
-      ->type_name("WxH")
-      ->check(CLI::Validator([](std::string& s) { return parse_size(s), std::string(); }, ""));
+  add_texture_options(app, a.source_image, a.target_image, a.image_frame);
   app.add_flag("--pixel-frame", a.pixel_frame,
                "OBJ files keep a silhouette mesh's pixel coordinates (y down) instead of y up");
   app.add_option("--report", a.report, "Write per-frame metrics and rotation statistics as JSON")

@@ -1,5 +1,6 @@
 # morphkit_tools_common: the shared catch ladder, exit codes, logging and TTY-only progress.
 add_library(morphkit_tools_common STATIC
+  add_texture_options.cpp
   input_file.cpp
   load_texture.cpp
   log.cpp

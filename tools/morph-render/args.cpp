@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "tools/common/add_texture_options.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
 #include "tools/common/parse_size.h"
@@ -73,17 +74,7 @@ void add_args(CLI::App& app, Args& a) {
   app.add_option("--fps", a.fps, "Video frame rate")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 120.0));
-  app.add_option("--source-image", a.source_image, "Texture of the source mesh (its pixel frame)")
-      ->type_name("FILE")
-      ->check(input_file());
-  app.add_option("--target-image", a.target_image, "Texture of the target mesh (its pixel frame)")
-      ->type_name("FILE")
-      ->check(input_file());
-  app.add_option("--image-frame", a.image_frame,
-                 "Size of the mesh's pixel frame (the silhouettes'); textures of another size are "
-                 "scaled onto it")
-      ->type_name("WxH")
-      ->check(size_check);
+  add_texture_options(app, a.source_image, a.target_image, a.image_frame);
   app.add_option("--color-by", a.color_by,
                  "Colour triangles by rotation, distortion, depth or (body) part")
       ->check(CLI::IsMember({"rotation", "distortion", "depth", "part"}))
