@@ -2,7 +2,6 @@
 #pragma once
 /// @file
 /// The Wavefront material library (.mtl) that names the texture of a textured OBJ.
-#include <ostream>
 #include <string>
 
 namespace morphkit {
@@ -10,10 +9,11 @@ namespace morphkit {
 /// The name of the one material of a textured OBJ (`usemtl texture`).
 constexpr const char* kObjMaterial = "texture";
 
-/// Writes a .mtl with one material, kObjMaterial: white, unlit (`illum 0`), its diffuse colour
-/// the image `texture` (`map_Kd`, a path relative to the .mtl's folder, as Blender and MeshLab
-/// resolve it).
+/// Writes the .mtl file `path` (atomically) with one material, kObjMaterial: white, unlit
+/// (`illum 0`), its diffuse colour the image `texture` (`map_Kd`), named by its path relative to
+/// the .mtl's folder, as Blender and MeshLab resolve it.
 /// @throws InvalidInput if `texture` is empty or holds a line break.
-void write_obj_material(std::ostream& out, const std::string& texture);
+/// @throws OutputError if the file cannot be written.
+void write_obj_material(const std::string& path, const std::string& texture);
 
 }  // namespace morphkit

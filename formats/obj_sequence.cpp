@@ -22,11 +22,7 @@ void write_obj_sequence(const std::string& dir, const MorphFrames& morph, const 
   ObjOptions obj = options;
   if (!texture.empty()) {
     obj.mtllib = "morph.mtl";
-    const fs::path relative = fs::absolute(texture).lexically_normal().lexically_relative(
-        fs::absolute(dir).lexically_normal());
-    write_file_atomically((fs::path(dir) / obj.mtllib).string(), [&](std::ostream& out) {
-      write_obj_material(out, relative.empty() ? texture : relative.generic_string());
-    });
+    write_obj_material((fs::path(dir) / obj.mtllib).string(), texture);
   }
   for (std::size_t i = 0; i < morph.frames.size(); ++i) {
     char name[32];

@@ -41,12 +41,6 @@ mkdir -p "$out"
 rm -rf "$out/frames"
 mkdir -p "$out/frames"
 
-echo "demo: ct-triangulate $source_shape $target_shape"
-"$b/ct-triangulate" "$source_shape" "$target_shape" --vertices "$vertices" -o "$out/mesh.json" \
-  --obj "$out/" --report "$out/triangulate.json" --picture "$out/meshes.png" --check
-echo "demo: ct-refine"
-"$b/ct-refine" "$out/mesh.json" -o "$out/refined.json" --report "$out/refine.json" \
-  --picture "$out/refined.png"
 # The silhouettes' pixel frame, onto which textures of another size are scaled.
 frame=$(python3 - "$source_shape" <<'PY'
 import struct, sys
@@ -65,6 +59,13 @@ if [[ -n $source_texture ]]; then
   textures=(--source-image "$source_texture" --target-image "${target_texture:-$source_texture}"
             --image-frame "$frame")
 fi
+echo "demo: ct-triangulate $source_shape $target_shape"
+"$b/ct-triangulate" "$source_shape" "$target_shape" --vertices "$vertices" -o "$out/mesh.json" \
+  --obj "$out/" "${textures[@]}" --report "$out/triangulate.json" --picture "$out/meshes.png" \
+  --check
+echo "demo: ct-refine"
+"$b/ct-refine" "$out/mesh.json" -o "$out/refined.json" --report "$out/refine.json" \
+  --picture "$out/refined.png"
 echo "demo: arap-interp ($frames frames)"
 "$b/arap-interp" "$out/refined.json" --frames "$frames" --ease smoothstep -o "$out/frames.json" \
   --report "$out/interp.json" --gltf "$out/morph.glb" "${textures[@]}" \
@@ -95,7 +96,7 @@ demo: outputs in $out/
   contact_sheet.png        8 frames of the morph with their t
   frames/frame_NNNN.png    every frame (RGBA, 512x512); morph.gif the same as a GIF
   morph.glb                glTF 2.0 morph animation, textured (Blender, three.js, any viewer)
-  mesh.json, refined.json  compatible meshes (docs/formats.md); source.obj, target.obj (y up)
+  mesh.json, refined.json  compatible meshes (docs/formats.md); source.obj, target.obj (y up, textured)
   frames.json              morph-frames JSON
   meshes.png, refined.png, rotations.png   pictures of the meshes and rotation angles
   triangulate.json, refine.json, interp.json   reports

@@ -5,7 +5,7 @@
 //   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text; !KEY:
 //                                            the key must be absent)
 //   cli-check obj FILE --mesh MESH.json [--side source|target] [--flip-y] [--uv-frame WxH]
-//                                            [--mtllib NAME]
+//                                            [--uv-side source|target] [--mtllib NAME]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
 //   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
 //   cli-check same FILE OTHER                (byte-identical files)
@@ -100,12 +100,14 @@ void check_mesh(const std::string& file, int input_vertices, const std::string& 
 // The OBJ must hold exactly the mesh's `side` vertices (z = 0, y negated with `flip_y`) and its
 // triangles (corners 0, 2, 1 when flipped); with `uv_frame` "WxH" one `vt` per vertex, the source
 // vertex's texture coordinates in that pixel frame ((x + 0.5) / W, 1 - (y + 0.5) / H), and faces
-// `a/a b/b c/c`; with `mtllib` that line, a file of that name beside the OBJ, and in it a map_Kd
-// naming an image that exists.
+// `a/a b/b c/c` (`uv_side` "target": of the target vertex); with `mtllib` that line, a file of that
+// name beside the OBJ, and in it a map_Kd naming an image that exists.
 void check_obj(const std::string& file, const std::string& mesh_file, const std::string& side,
-               bool flip_y, const std::string& uv_frame, const std::string& mtllib) {
+               bool flip_y, const std::string& uv_frame, const std::string& uv_side,
+               const std::string& mtllib) {
   const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);
   const morphkit::Points2& V = side == "target" ? mesh.target : mesh.source;
+  const morphkit::Points2& T = uv_side == "target" ? mesh.target : mesh.source;
   int width = 0, height = 0;
   if (!uv_frame.empty()) {
     char x = 0;
@@ -131,8 +133,8 @@ void check_obj(const std::string& file, const std::string& mesh_file, const std:
       double u = 0, w = 0;
       expect(width > 0 && bool(s >> u >> w), file + ": unexpected vt line: " + line);
       expect(vt < V.rows() && u >= 0 && u <= 1 && w >= 0 && w <= 1 &&
-                 std::abs(u - (mesh.source(vt, 0) + 0.5) / width) < 1e-12 &&
-                 std::abs(w - (1 - (mesh.source(vt, 1) + 0.5) / height)) < 1e-12,
+                 std::abs(u - (T(vt, 0) + 0.5) / width) < 1e-12 &&
+                 std::abs(w - (1 - (T(vt, 1) + 0.5) / height)) < 1e-12,
              file + ": texture coordinate differs: " + line);
       ++vt;
     } else if (tag == "f") {
@@ -258,9 +260,10 @@ int main(int argc, char** argv) {
   obj->add_option("--mesh", mesh_file, "the compatible-mesh JSON written with it")->required();
   obj->add_option("--side", side)->check(CLI::IsMember({"source", "target"}));
   bool flip_y = false;
-  std::string uv_frame, mtllib;
+  std::string uv_frame, uv_side = "source", mtllib;
   obj->add_flag("--flip-y", flip_y, "y negated and corners reversed (y up from pixels)");
-  obj->add_option("--uv-frame", uv_frame, "WxH: vt of the source vertices in that frame");
+  obj->add_option("--uv-frame", uv_frame, "WxH: vt of the --uv-side vertices in that frame");
+  obj->add_option("--uv-side", uv_side)->check(CLI::IsMember({"source", "target"}));
   obj->add_option("--mtllib", mtllib, "the material library the OBJ must name");
   int count = -1, max_inverted = -1;
   bool rotations = false;
@@ -288,7 +291,7 @@ int main(int argc, char** argv) {
   try {
     if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
     if (report->parsed()) check_report(file, keys);
-    if (obj->parsed()) check_obj(file, mesh_file, side, flip_y, uv_frame, mtllib);
+    if (obj->parsed()) check_obj(file, mesh_file, side, flip_y, uv_frame, uv_side, mtllib);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);
     if (png->parsed()) check_png(file, min_width, min_height);
     if (same->parsed()) check_same(file, other);

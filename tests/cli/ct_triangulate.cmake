@@ -78,6 +78,21 @@ cli_test(${ct} "--pixel-frame: OBJ files keep the silhouettes' y-down pixels"
        --pixel-frame
   CHECK1 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json --side source
   CHECK2 obj @OUT@/m_target.obj --mesh @OUT@/mesh.json --side target)
+cli_test(${ct} "--obj with textures: y up, vt and mtllib agree with v and f, per side"
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 64 -o @OUT@/mesh.json --obj @OUT@/m
+       --source-image ${S}/human_texture.png --target-image ${S}/airplane_texture.png
+  FILES @OUT@/m_source.mtl @OUT@/m_target.mtl
+  CHECK1 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json --side source --flip-y --uv-frame 128x128
+         --mtllib m_source.mtl
+  CHECK2 obj @OUT@/m_target.obj --mesh @OUT@/mesh.json --side target --flip-y --uv-frame 128x128
+         --uv-side target --mtllib m_target.mtl)
+cli_test(${ct} "a texture that does not cover the mesh: exit 3, nothing written" RC 3 OUT_EMPTY
+  ARGS ${S}/human.png ${S}/airplane.png --vertices 64 -o @OUT@/mesh.json --obj @OUT@/m
+       --picture @OUT@/p.png --target-image ${S}/airplane_texture.png --image-frame 64x64
+  STDERR_REGEX "airplane_texture\\.png: 128x128 image does not cover the mesh")
+cli_test(${ct} "usage: a texture without --obj" RC 2
+  ARGS ${S}/human.png ${S}/airplane.png --source-image ${S}/human_texture.png
+  STDERR_REGEX "needs --obj")
 cli_test(${ct} "--obj PREFIX ending in / names the files source.obj and target.obj"
   ARGS ${P}/square.json ${P}/quad.json -o @OUT@/mesh.json --obj @OUT@/
   FILES @OUT@/source.obj @OUT@/target.obj

@@ -76,9 +76,23 @@ TEST_CASE("ct-triangulate args: a missing input file is an input error") {
 }
 
 TEST_CASE("ct-triangulate args: usage errors exit 2 with one line naming the options") {
-  CHECK(usage({"-", "-"}, "SOURCE, TARGET, --anchors: at most one of them can be - (stdin)") == "");
+  CHECK(usage({"-", "-"},
+              "SOURCE, TARGET, --anchors, --source-image, --target-image: at most one of them "
+              "can be - (stdin)") == "");
   CHECK(usage({kSquare, "-", "--anchors", "-"}, "(stdin)") == "");
   CHECK(usage({kSquare, kQuad, "--report", "-"}, "-o, --report, --picture: at most one") == "");
   CHECK(usage({kSquare, kQuad, "--match", "nearest"}, "--match") == "");
   CHECK(usage({kSquare}, "TARGET") == "");
+}
+
+TEST_CASE("ct-triangulate args: OBJ frame and textures") {
+  const std::string s = MORPHKIT_TESTDATA_DIR "/silhouettes/";
+  CHECK_FALSE(parse({kSquare, kQuad}).pixel_frame);
+  const Args a = parse({kSquare, kQuad, "--obj", "out/", "--pixel-frame", "--source-image",
+                        s + "human_texture.png", "--image-frame", "128x128"});
+  CHECK(a.pixel_frame);
+  CHECK(a.source_image == s + "human_texture.png");
+  CHECK(a.target_image.empty());
+  CHECK(a.image_frame == "128x128");
+  CHECK(usage({kSquare, kQuad, "--target-image", s + "airplane_texture.png"}, "needs --obj") == "");
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tools/ct-triangulate/args.h"
 
+#include "tools/common/add_texture_options.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
 #include "tools/common/require_one_dash.h"
@@ -27,6 +28,7 @@ void add_args(CLI::App& app, Args& a) {
       ->type_name("PREFIX");
   app.add_flag("--pixel-frame", a.pixel_frame,
                "OBJ files keep a silhouette's pixel coordinates (y down) instead of y up");
+  add_texture_options(app, a.source_image, a.target_image, a.image_frame);
   app.add_option("--report", a.report, "Write metrics (angles, Steiner points, time) as JSON")
       ->type_name("FILE")
       ->check(output_file());
@@ -75,8 +77,11 @@ void add_args(CLI::App& app, Args& a) {
       "Also check the mesh as re-read from its JSON text (it is always checked in memory)");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
-    require_one_dash(Dash::stdin_input, "SOURCE, TARGET, --anchors",
-                     {a.source, a.target, a.anchors});
+    require_one_dash(Dash::stdin_input, "SOURCE, TARGET, --anchors, --source-image, --target-image",
+                     {a.source, a.target, a.anchors, a.source_image, a.target_image});
+    if ((!a.source_image.empty() || !a.target_image.empty()) && a.obj_prefix.empty()) {
+      throw CLI::ValidationError("--source-image", "needs --obj");
+    }
     require_one_dash(Dash::stdout_output, "-o, --report, --picture",
                      {a.output, a.report, a.picture});
   });

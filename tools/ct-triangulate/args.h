@@ -18,6 +18,9 @@ struct Args {
   std::string output = "-";  ///< -o: compatible-mesh JSON; "-" is stdout
   std::string obj_prefix;    ///< --obj: PREFIX_source.obj and PREFIX_target.obj; "" writes none
   bool pixel_frame = false;  ///< --pixel-frame: OBJ files keep a silhouette's y-down pixels
+  std::string source_image;  ///< --source-image: texture named by the source OBJ; "" none
+  std::string target_image;  ///< --target-image: texture named by the target OBJ; "" none
+  std::string image_frame;   ///< --image-frame WxH: the mesh's pixel frame; "" = each image's size
   std::string report;        ///< --report: metrics JSON; "" writes none
   std::string picture;       ///< --picture: PNG of both meshes; "" writes none
   std::string anchors;       ///< --anchors: anchor pairs JSON; "" uses no anchors

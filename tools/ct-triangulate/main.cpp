@@ -13,7 +13,6 @@
 #include "formats/json_anchors.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
-#include "formats/obj.h"
 #include "formats/report.h"
 #include "formats/write_file_atomically.h"
 #include "tools/common/input_context.h"
@@ -21,9 +20,10 @@
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/require_valid_mesh.h"
-#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/common/run_tool.h"
+#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/ct-triangulate/args.h"
+#include "tools/ct-triangulate/write_obj_pair.h"
 
 namespace morphkit::tools::ct_triangulate {
 namespace {
@@ -75,10 +75,6 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
   return r;
 }
 
-std::string obj_path(const std::string& prefix, const char* which) {
-  return prefix + (prefix.back() == '/' ? "" : "_") + which + ".obj";
-}
-
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   const auto read = [&](const std::string& file) {
@@ -124,19 +120,11 @@ int run(const Args& a) {
              std::to_string(stats.leaves) + " leaves; " + std::to_string(seconds.count()) + " s");
 
   // Everything is computed; stdout (the usual -o) goes last so that a failed file leaves it empty.
+  if (!a.obj_prefix.empty()) write_obj_pair(a, mesh, src.kind == "image");  // reads the textures
   if (!a.picture.empty()) {
     MeshPictureOptions picture;
     picture.y_down = src.kind == "image";
     write_mesh_picture(a.picture, mesh, picture);
-  }
-  if (!a.obj_prefix.empty()) {
-    ObjOptions obj;
-    obj.frame = mesh_file_frame(src.kind == "image", a.pixel_frame);
-    for (const auto& [which, V] :
-         {std::pair{"source", &mesh.source}, std::pair{"target", &mesh.target}}) {
-      write_file_atomically(obj_path(a.obj_prefix, which),
-                            [&](std::ostream& o) { write_obj(o, *V, mesh.triangles, obj); });
-    }
   }
   if (!a.report.empty()) write_bytes_atomically(a.report, report.to_json());
   write_bytes_atomically(a.output, json.str());
