@@ -56,10 +56,8 @@ TEST_CASE("write_obj: y up flips y and the winding; vt, mtllib and usemtl agree 
 }
 
 TEST_CASE("write_obj: texture coordinates of the wrong size or not finite are refused") {
-  Points2 V(3, 2);
-  V << 0, 0, 1, 0, 0, 1;
-  Triangles F(1, 3);
-  F << 0, 1, 2;
+  const Points2 V = Points2::Identity(3, 2);
+  const Triangles F = Triangles::Constant(1, 3, 0);
   ObjOptions o;
   o.uv = Points2::Zero(2, 2);
   std::ostringstream out;
