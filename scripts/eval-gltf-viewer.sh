@@ -9,9 +9,11 @@
 # k = 0, 12 (the middle) and 23. Baseline: the glb with the source image only (a viewer that does
 # not morph COLOR_0 shows this), at the middle frame.
 # Usage: scripts/eval-gltf-viewer.sh   (needs the tools built, chromium and npm; about 2 minutes)
+# ARAP_INTERP=PATH evaluates the glb of another arap-interp build (e.g. a patched one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 b="${MORPHKIT_BUILD_DIR:-build}/bin"
+arap_interp=${ARAP_INTERP:-$b/arap-interp}
 command -v chromium >/dev/null || { echo "eval-gltf-viewer: chromium not found: skipped"; exit 0; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -28,8 +30,8 @@ echo "textures     glb                  frame  t       PSNR three.js vs morph-re
 for c in "${cases[@]}"; do
   IFS='|' read -r name source target <<<"$c"
   look=(--source-image "$source" --target-image "$target" --image-frame 128x128)
-  "$b/arap-interp" "$mesh" --frames 24 "${look[@]}" --gltf "$tmp/both.glb" -o /dev/null
-  "$b/arap-interp" "$mesh" --frames 24 "${look[@]:0:2}" --image-frame 128x128 \
+  "$arap_interp" "$mesh" --frames 24 "${look[@]}" --gltf "$tmp/both.glb" -o /dev/null
+  "$arap_interp" "$mesh" --frames 24 "${look[@]:0:2}" --image-frame 128x128 \
     --gltf "$tmp/source.glb" -o /dev/null
   "$b/morph-render" "$tmp/frames.json" "${look[@]}" --view image --size 512x512 \
     -o "$tmp/$name-%04d.png"
