@@ -7,6 +7,7 @@
 
 #include "core/geometry/smoothstep.h"
 #include "core/posture/scoped_fp_traps_off.h"
+#include "tools/common/add_texture_options.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
 #include "tools/common/require_one_dash.h"
@@ -135,6 +136,9 @@ void add_args(CLI::App& app, Args& a) {
   app.add_option("--gltf", a.gltf, "Also write a glTF 2.0 morph animation (.gltf or .glb)")
       ->type_name("FILE")
       ->check(output_file());
+  add_texture_options(app, a.source_image, a.target_image, a.image_frame);
+  app.add_flag("--pixel-frame", a.pixel_frame,
+               "OBJ files keep a silhouette mesh's pixel coordinates (y down) instead of y up");
   app.add_option("--report", a.report, "Write per-frame metrics and rotation statistics as JSON")
       ->type_name("FILE")
       ->check(output_file());
@@ -147,6 +151,12 @@ void add_args(CLI::App& app, Args& a) {
   app.callback([&a, &app] {
     if (app.count("--turn")) a.arap.rotation.turn_deg = a.turn;
     a.arap.anchor = a.anchor == "centroid" ? -1 : std::stoi(a.anchor);
+    if ((!a.source_image.empty() || !a.target_image.empty()) && a.gltf.empty() &&
+        a.obj_dir.empty()) {
+      throw CLI::ValidationError("--source-image", "needs --gltf or --obj-sequence");
+    }
+    require_one_dash(Dash::stdin_input, "MESH, --source-image, --target-image",
+                     {a.mesh, a.source_image, a.target_image});
     require_one_dash(Dash::stdout_output, "-o, --report, --gltf, --picture",
                      {a.output, a.report, a.gltf, a.picture});
   });

@@ -5,22 +5,14 @@
 #include <cstdio>
 #include <map>
 
+#include "tools/common/add_texture_options.h"
 #include "tools/common/input_file.h"
 #include "tools/common/output_file.h"
+#include "tools/common/parse_size.h"
 #include "tools/common/require_one_dash.h"
 #include "tools/common/verbosity_flag.h"
 
 namespace morphkit::tools::morph_render {
-
-std::vector<int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
-      w < 1 || h < 1 || w > 16384 || h > 16384) {
-    throw CLI::ValidationError(text, "expected WxH with W and H in 1..16384");
-  }
-  return {w, h};
-}
 
 Rgba8 parse_color(const std::string& text) {
   static const std::map<std::string, Rgba8> named = {{"white", {255, 255, 255, 255}},
@@ -82,17 +74,7 @@ void add_args(CLI::App& app, Args& a) {
   app.add_option("--fps", a.fps, "Video frame rate")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 120.0));
-  app.add_option("--source-image", a.source_image, "Texture of the source mesh (its pixel frame)")
-      ->type_name("FILE")
-      ->check(input_file());
-  app.add_option("--target-image", a.target_image, "Texture of the target mesh (its pixel frame)")
-      ->type_name("FILE")
-      ->check(input_file());
-  app.add_option("--image-frame", a.image_frame,
-                 "Size of the mesh's pixel frame (the silhouettes'); textures of another size are "
-                 "scaled onto it")
-      ->type_name("WxH")
-      ->check(size_check);
+  add_texture_options(app, a.source_image, a.target_image, a.image_frame);
   app.add_option("--color-by", a.color_by,
                  "Colour triangles by rotation, distortion, depth or (body) part")
       ->check(CLI::IsMember({"rotation", "distortion", "depth", "part"}))
