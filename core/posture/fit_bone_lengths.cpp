@@ -30,10 +30,8 @@ Skeleton fit_bone_lengths(const Skeleton& s, const BoneLengths& lengths, int ite
 }
 
 BoneLengths symmetric_bone_lengths(const BoneLengths& lengths) {
-  constexpr std::pair<int, int> kPairs[] = {{4, 8},   {5, 9},   {6, 10},  {7, 11},
-                                            {12, 16}, {13, 17}, {14, 18}, {15, 19}};
   BoneLengths l = lengths;
-  for (auto [a, b] : kPairs) l[a] = l[b] = 0.5 * (lengths[a] + lengths[b]);
+  for (auto [a, b] : kLeftRightBones) l[a] = l[b] = 0.5 * (lengths[a] + lengths[b]);
   return l;
 }
 

@@ -11,9 +11,6 @@
 namespace morphkit {
 namespace {
 
-constexpr std::pair<int, int> kLeftRight[] = {{4, 8},   {5, 9},   {6, 10},  {7, 11},
-                                              {12, 16}, {13, 17}, {14, 18}, {15, 19}};
-
 // Facing away: the subject's right (shoulders + hips, left to right) points to camera -x, so
 // the forward direction points away from the camera (+z).
 bool facing_away(const Skeleton& s) {
@@ -36,7 +33,7 @@ KinectSimulation simulate_kinect(const std::vector<Skeleton>& mocap,
     Skeleton k = mocap[f];
     JointStates state = JointStates::Constant(2);
     if (o.left_right_confusion && facing_away(k)) {
-      for (auto [l, r] : kLeftRight) {
+      for (auto [l, r] : kLeftRightBones) {
         k.row(l).swap(k.row(r));
         if (o.confusion_inferred) state[l] = state[r] = 1;
       }

@@ -5,6 +5,7 @@
 /// by the skeleton CSV (docs/formats.md), the bone tree, and the frame type.
 #include <array>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,11 @@ using JointStates = Eigen::Matrix<int, kJointCount, 1>;
 
 /// Bone lengths: entry j is |joint j - parent j| in metres, 0 for the root.
 using BoneLengths = Eigen::Matrix<double, kJointCount, 1>;
+
+/// The left/right pairs of joints (left joint, right joint), ShoulderLeft/Right ... FootLeft/Right;
+/// also the pairs of bones ending at them.
+inline constexpr std::array<std::pair<int, int>, 8> kLeftRightBones = {
+    {{4, 8}, {5, 9}, {6, 10}, {7, 11}, {12, 16}, {13, 17}, {14, 18}, {15, 19}}};
 
 /// The index of the joint called `name`, or -1 if there is none.
 inline int joint_index(std::string_view name) {

@@ -7,11 +7,6 @@
 
 namespace morphkit {
 
-/// The left/right bone pairs of skeleton_plausibility(): (left joint, right joint), each bone
-/// ending at that joint (ShoulderLeft/Right ... FootLeft/Right).
-inline constexpr std::array<std::pair<int, int>, 8> kLeftRightBones = {
-    {{4, 8}, {5, 9}, {6, 10}, {7, 11}, {12, 16}, {13, 17}, {14, 18}, {15, 19}}};
-
 /// How plausible a skeleton sequence is as a human motion, without ground truth. A frame whose
 /// joint has a non-finite coordinate leaves that joint (and its bones) out of that frame.
 struct SkeletonPlausibility {
