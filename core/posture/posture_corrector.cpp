@@ -42,6 +42,9 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!std::isfinite(options_.novelty_scale) || options_.novelty_scale < 0) {
     throw InvalidInput("posture corrector: novelty scale must be >= 0");
   }
+  if (!(options_.min_reliability >= 0 && options_.min_reliability <= 1)) {
+    throw InvalidInput("posture corrector: min reliability must be in [0, 1]");
+  }
   if (!(options_.temporal_damping >= 0 && options_.temporal_damping <= 1)) {
     throw InvalidInput("posture corrector: temporal damping must be in [0, 1]");
   }
@@ -183,7 +186,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     e.spatial_mean = mu.head<3>();
     e.has_temporal = temporal;
     e.temporal_offset = yt.row(j);
-    e.reliability = out.reliability[j];
+    e.reliability = std::max(out.reliability[j], options_.min_reliability);
     if (gp && options_.precision_weights) {
       e.spatial_variance = std::max(variance + noise, 1e-10);
       if (options_.novelty_scale > 0) {
@@ -223,6 +226,9 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     }
   }
   if (temporal) temporal_seen_ = true;
+  // The temporal target compares postures in the reference body (X is retargeted to it): the
+  // posture before it moves to the subject's body, in camera space.
+  const Skeleton model_body = t.invert(M);
   if (out.appended > 0) model_.options.incremental = true;
   appended_ += out.appended;
   // The subject's bones, estimated once per frame (SubjectBoneLengths::estimate() is O(bones)
@@ -239,7 +245,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   out.skeleton = t.invert(M);
 
   raw_.push_back(k);
-  corrected_.push_back(out.skeleton);
+  corrected_.push_back(model_body);
   if (options_.smooth_output)
     out.skeleton = output_filter_.filter(out.skeleton, JointStates::Constant(2));
   if (raw_.size() > 2) raw_.pop_front();

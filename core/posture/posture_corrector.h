@@ -70,6 +70,12 @@ struct PostureCorrectorOptions {
   /// without subject_lengths), each left/right pair at its mean. A real body does not stretch;
   /// the offsets of eq. 5.22 are found joint by joint and do not keep bone lengths.
   bool rigid_bones = true;
+  /// The reliability term weighs each joint's observation by at least this reliability, in
+  /// [0, 1]: a joint of reliability 0 (not tracked, or its bones far off) would otherwise have
+  /// only the temporal term where the spatial prediction is vague, and follow its own
+  /// extrapolation away from the data (0.3: chosen on scripts/eval-posture-generalise.sh tune;
+  /// 0 keeps the reliability of joint_reliability() as it is).
+  double min_reliability = 0.3;
   /// The corrected stream through a one-euro filter (OneEuroFilter with these options) before it
   /// is returned: the offsets of eq. 5.22 come from local models that take turns frame by frame,
   /// and a Kinect's jitter passes through them. The temporal term still uses the unfiltered
@@ -116,7 +122,7 @@ private:
   SubjectBoneLengths subject_;
   OneEuroFilter output_filter_;
   std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space
-  std::deque<Skeleton> corrected_;  // last two corrected frames, camera space
+  std::deque<Skeleton> corrected_;  // last two corrected frames in the reference body, camera space
   // Per tracking state (0 tracked or not tracked, 1 inferred) and joint: the median squared
   // training offset / 2.366, m^2.
   Reliability observation_variance_[2];

@@ -94,6 +94,10 @@ void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_flag("--smooth-output", c.smooth_output,
                "Pass the corrected stream through a one-euro filter (--min-cutoff, --beta, ...)");
+  app.add_option("--min-reliability", c.min_reliability,
+                 "Each observation pulls with at least this reliability (E_R), [0, 1]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_flag("--stretchy-bones{false}", c.rigid_bones,
                "Leave the bone lengths as the joint offsets make them (no rigid, symmetric fit)");
   app.add_flag("--reference-output{false}", c.subject_lengths,

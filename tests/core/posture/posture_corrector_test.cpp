@@ -182,6 +182,27 @@ TEST_CASE("posture corrector: refuses a model of another skeleton and bad option
   o = {};
   o.temporal_damping = 1.5;
   CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+  o = {};
+  o.min_reliability = -0.1;
+  CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+}
+
+TEST_CASE(
+    "posture corrector: without a spatial term the correction falls back toward the "
+    "observation",
+    "[posture][generalisation]") {
+  // A model that knows nothing (w_S = 0) on subjects of another size: the temporal term alone
+  // followed its own extrapolation away from the data where a joint's reliability was 0, and
+  // compared the subject's body with the reference's (19 cm against 10 cm raw at 1.95 m).
+  for (const BodyScale& body : {BodyScale{0.85, 1, 1}, BodyScale{1.15, 1, 1}}) {
+    const Pairs test = simulate(5, 6, {"walk"}, body, /*random_errors=*/true);
+    const double raw = posture_error(test.kinect, test.mocap);
+    PostureCorrectorOptions o;
+    o.weights.spatial = 0;
+    const double corrected = posture_error(correct_all(test, o), test.mocap);
+    INFO("body " << body.overall << ": raw " << raw << " m, corrected " << corrected << " m");
+    CHECK(corrected < raw);
+  }
 }
 
 TEST_CASE("posture corrector: the damped temporal target beats eq. 5.20's constant velocity",
