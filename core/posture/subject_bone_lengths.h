@@ -5,25 +5,21 @@
 namespace morphkit {
 
 /// A running estimate of a tracked subject's bone lengths from a Kinect stream, shrunk toward a
-/// reference body (empirical Bayes). The observed mean m_j of bone j's tracked lengths has the
-/// relative squared error e_j^2 = max(v_j / m_j^2, drift^2) / (n_j / c), v_j their variance over
-/// the n_j frames and c the frames over which a Kinect's bone length stays correlated (its drift
-/// is slow, so n_j frames hold only about n_j / c independent looks, at least one; and over a
-/// stretch shorter than the drift the lengths vary less than they will, hence the floor
-/// `drift`, the relative bone-length variation of a Kinect). The subject's overall size s
-/// relative to the reference is the median over the bones of m_j / l_ref[j], shrunk toward 1 by
-/// the factor max(0, 1 - 4 e_s^2 / (s - 1)^2), e_s^2 = max(mean_j e_j^2 / #bones,
-/// size_tolerance^2), so that it moves once it stands two errors away. Each part of the body p
-/// (torso with head, shoulders and hips; arms; legs) then gets its own size s_p = s (1 + d_p),
-/// d_p the median of its bones' m_j / (s l_ref[j]) - 1 shrunk toward 0 alike (error
-/// mean_{j in p} e_j^2 / #bones of p): a subject's arms or legs may be longer than the
-/// reference's while its torso is not. Within a part the proportions differ from the
-/// reference's by a relative variance tau_p^2 = max(0, mean_{j in p} ((m_j / (s_p l_ref[j]) -
-/// 1)^2 - e_j^2)) over the bones seen, and
-///   l_j = s_p l_ref[j] + tau_p^2 / (tau_p^2 + e_j^2) (m_j - s_p l_ref[j]).
-/// A subject built like the reference keeps its proportions (d_p and tau_p^2 near 0); one built
-/// otherwise (another mocap source, other limb ratios) gets its own once they stand out of the
-/// drift.
+/// reference body (empirical Bayes). The prior of bone j is s l_ref[j], s the subject's overall
+/// size relative to the reference (the median over the bones of m_j / l_ref[j], robust to a few
+/// bones placed otherwise; shrunk toward 1 by the factor max(0, 1 - 4 e_s^2 / (s - 1)^2), with
+/// e_s^2 = max(mean_j e_j^2 / #bones, size_tolerance^2), so that it moves once it stands two
+/// errors away). The observed mean m_j of its
+/// tracked lengths has the relative squared error e_j^2 = max(v_j / m_j^2, drift^2) / (n_j / c),
+/// v_j their variance over the n_j frames and c the frames over which a Kinect's bone length
+/// stays correlated (its drift is slow, so n_j frames hold only about n_j / c independent looks,
+/// at least one; and over a stretch shorter than the drift the lengths vary less than they will,
+/// hence the floor `drift`, the relative bone-length variation of a Kinect). The subject's
+/// proportions differ from the reference's by a relative variance tau^2 = max(0, mean_j ((m_j / (s
+/// l_ref[j]) - 1)^2 - e_j^2)) over the bones seen, and
+///   l_j = s l_ref[j] + tau^2 / (tau^2 + e_j^2) (m_j - s l_ref[j]).
+/// A subject built like the reference keeps its proportions (tau^2 near 0); one built otherwise
+/// (another mocap source, other limb ratios) gets its own once they stand out of the drift.
 class SubjectBoneLengths {
 public:
   /// @param reference  bone lengths of the reference body, metres, > 0 except the root.

@@ -68,23 +68,6 @@ TEST_CASE("subject bone lengths: another body's proportions are found", "[postur
   CHECK(worst_relative(drifting.estimate(), truth) < 0.3 * worst_relative(reference(), truth));
 }
 
-TEST_CASE("subject bone lengths: longer arms and shorter legs, torso as the reference's",
-          "[posture]") {
-  // posture-sim --arm-scale 1.2 --leg-scale 0.9: each part of the body gets its own size, and
-  // the torso is not pulled toward the limbs' (one overall size would put it 5 % off).
-  for (const auto& [arms, legs] : {std::pair{1.2, 0.9}, std::pair{0.85, 1.15}}) {
-    BoneLengths truth = reference();
-    for (int j : {5, 6, 7, 9, 10, 11}) truth[j] *= arms;
-    for (int j : {13, 14, 15, 17, 18, 19}) truth[j] *= legs;
-    const BoneLengths l = observe(truth, 0.125, 300).estimate();
-    INFO("arms " << arms << ", legs " << legs);
-    for (int j = 1; j < kJointCount; ++j) {
-      INFO(kJointNames[j] << ": " << l[j] << " m, truth " << truth[j] << " m");
-      CHECK(std::abs(l[j] / truth[j] - 1) < 0.04);
-    }
-  }
-}
-
 TEST_CASE("subject bone lengths: nothing seen, untracked bones and bad input", "[posture]") {
   SubjectBoneLengths s(reference());
   CHECK(s.estimate() == reference());
