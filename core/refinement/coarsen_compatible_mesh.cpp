@@ -5,12 +5,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/refinement/refinement_smoother.h"
+
 namespace morphkit {
 namespace {
 
 // A contraction may first leave the changed triangles down to this fraction of the floors.
 constexpr double kSlack = 0.5;
-
 
 }  // namespace
 
@@ -35,11 +36,11 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
         // The contraction may leave angles below the floor that flips and smoothing around it
         // then lift: it is tried on a copy, kept when the whole copy is at its floors.
         RefinementMesh trial = mesh;
-        const int w = trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]},
-                                                 max_edge);
+        const int w =
+            trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]}, max_edge);
         if (w < 0) continue;
         int flips = 0, moves = 0;
-        trial.improve_around(w, &flips, &moves);
+        RefinementSmoother(trial).improve_around(w, &flips, &moves);
         if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1])) continue;
         if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
         mesh = std::move(trial);

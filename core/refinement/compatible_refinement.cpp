@@ -12,6 +12,7 @@
 #include "core/refinement/coarsen_compatible_mesh.h"
 #include "core/refinement/compatible_remesh.h"
 #include "core/refinement/refinement_mesh.h"
+#include "core/refinement/refinement_smoother.h"
 #include "core/refinement/subdivide_compatible_mesh.h"
 #include "core/triangulation/mesh_quality.h"
 
@@ -76,7 +77,7 @@ std::pair<int, int> longest_edge(const RefinementMesh& m, int side, int t) {
 class Refiner {
 public:
   Refiner(const CompatibleMesh& input, const CompatibleRefinementOptions& o, bool remesh)
-      : options_(o), mesh_(input), remesh_(remesh) {
+      : options_(o), mesh_(input), smoother_(mesh_), remesh_(remesh) {
     result_.compatible_corner_limit = mesh_.compatible_corner_limit();
     for (int side = 0; side < 2; ++side) {
       result_.corner_limit[side] = mesh_.corner_limit(side);
@@ -87,7 +88,7 @@ public:
       // Each mesh keeps at least its own input minimum (or its target, if that is lower), which
       // implies the promised floor on the minimum over both.
       floor_[side] = std::min(mesh_.min_angle(side), result_.target_angle[side]);
-      mesh_.set_smoothing_goal(side, result_.target_angle[side]);
+      smoother_.set_goal(side, result_.target_angle[side]);
     }
     steiner_budget_ = mesh_.num_steiner() + o.max_steiner;
   }
@@ -107,7 +108,7 @@ public:
       result_.moves += r.moves;
     }
     result_.flips += mesh_.flip_all();
-    result_.moves += mesh_.smooth_all();
+    result_.moves += smoother_.smooth_all();
     result_.flips += mesh_.flip_all();
     remap();
     polish();
@@ -144,16 +145,16 @@ public:
       if (!s.edges_ok) {
         const auto [a, b] = too_long_edge();
         const int v = split(a, b);
-        if (v >= 0) mesh_.improve_around(v, &result_.flips, &result_.moves);
+        if (v >= 0) smoother_.improve_around(v, &result_.flips, &result_.moves);
       } else {
         const int v = refine_worst();
-        if (v >= 0) mesh_.improve_around(v, &result_.flips, &result_.moves);
+        if (v >= 0) smoother_.improve_around(v, &result_.flips, &result_.moves);
       }
       born_.resize(mesh_.num_vertices(), result_.iterations);
       if (result_.iterations % kRemapEvery == 0) {
         // Local improvement after each insertion leaves the rest of the mesh where it was: a
         // global pass lets the far vertices follow.
-        result_.moves += mesh_.smooth_all(2);
+        result_.moves += smoother_.smooth_all(2);
         result_.flips += mesh_.flip_all();
         remap();
         // Polishing costs as much as many rounds: only where the rounds have stopped paying.
@@ -168,7 +169,7 @@ public:
         if (polish(true) == 0) {
           // Stuck for these connectivity and positions: flips and one-vertex moves that the
           // polished mesh now allows, then polishing again.
-          const int flips = mesh_.flip_all(), moves = mesh_.smooth_all(2);
+          const int flips = mesh_.flip_all(), moves = smoother_.smooth_all(2);
           result_.flips += flips;
           result_.moves += moves;
           if (flips + moves == 0) break;
@@ -238,9 +239,9 @@ private:
   void remap() {
     const int worse = mesh_.min_angle(0) / result_.target_angle[0] <
                               mesh_.min_angle(1) / result_.target_angle[1] ? 0 : 1;
-    if (!mesh_.remap_interior(1 - worse)) return;
+    if (!smoother_.remap_interior(1 - worse)) return;
     ++result_.remaps;
-    result_.moves += mesh_.smooth_all(2);
+    result_.moves += smoother_.smooth_all(2);
     result_.flips += mesh_.flip_all();
   }
 
@@ -259,7 +260,7 @@ private:
                                              : std::vector<double>{target, now + 2.0, now + 0.5};
       for (const double goal : goals) {
         if (goal > target) continue;
-        if (mesh_.polish_interior(side, goal)) {
+        if (smoother_.polish_interior(side, goal)) {
           ++kept;
           break;
         }
@@ -302,7 +303,7 @@ private:
     // A flip that pays off once its vertices are smoothed costs no Steiner point: try it first.
     const auto tri = mesh_.triangle(worst_t);
     for (int k = 0; k < 3; ++k) {
-      if (mesh_.try_flip_and_smooth(tri[k], tri[(k + 1) % 3])) {
+      if (smoother_.try_flip_and_smooth(tri[k], tri[(k + 1) % 3])) {
         ++result_.flips;
         return tri[k];
       }
@@ -342,6 +343,7 @@ private:
 
   CompatibleRefinementOptions options_;
   RefinementMesh mesh_;
+  RefinementSmoother smoother_;  // on mesh_
   bool remesh_ = false;
   Score score_;
   CompatibleRefinementResult result_;

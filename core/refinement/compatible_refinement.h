@@ -83,7 +83,7 @@ struct CompatibleRefinementResult {
 /// Every 20 rounds every vertex is smoothed (two sweeps) and every edge flipped, and the mesh
 /// further below its target may also be re-placed whole by the mean
 /// value coordinates of the other (thesis 3.3.2), kept only if valid and better. The free
-/// vertices of a mesh below its target also move all at once (RefinementMesh::polish_interior())
+/// vertices of a mesh below its target also move all at once (RefinementSmoother::polish_interior())
 /// at the start, every 20 rounds once the rounds stall, and, when the target is missed, on the
 /// best mesh at the end, alternating with flips and smoothing while that still raises it.
 /// Splits for max_edge come first and do not count as rounds without a better mesh.

@@ -36,9 +36,10 @@ struct CompatibleRemeshResult {
 /// boundary, coarser inside. Each round splits every
 /// edge longer than 4/3 there (the midpoint in both meshes), contracts interior Steiner edges
 /// shorter than 4/5 (when no edge at the kept vertex grows past 4/3 of its mesh's target),
-/// flips edges toward the ideal valences where the quadrilateral is convex in both meshes
-/// (RefinementMesh::try_valence_flip()), and relaxes every free vertex of each mesh on its own
-/// toward well-shaped triangles (RefinementMesh::relax_vertex()). The two meshes share only
+/// flips edges toward the ideal valences (6 inside; at a boundary vertex its corner, averaged
+/// over both meshes, over 60 degrees) where the quadrilateral is convex in both meshes, and
+/// relaxes every free vertex of each mesh on its own toward well-shaped triangles (a lower
+/// squared mean-ratio measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) of its triangles). The two meshes share only
 /// their connectivity, so this gives one that both can carry with better-shaped triangles;
 /// the angle-guarded local operations of refine_compatible_mesh() then polish it. Where the
 /// boundary correspondence forces a region to be long and thin in one mesh and round in the

@@ -7,11 +7,12 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kRadians = 3.14159265358979323846 / 180.0;
+constexpr double kRadians = kPi / 180.0;
 
 // The unknowns of one vertex: its first index (-1: fixed) and either two (x, y) or one (the
 // distance along `axis`, a unit vector).

@@ -7,73 +7,20 @@
 #include <string>
 
 #include "core/errors.h"
-#include "core/refinement/polish_angles.h"
+#include "core/geometry/clearly_positive.h"
+#include "core/geometry/pi.h"
+#include "core/geometry/triangle_angles.h"
+#include "core/geometry/triangle_min_angle.h"
+#include "core/refinement/angles_improve.h"
 #include "core/triangulation/check_compatible_mesh.h"
-#include "core/triangulation/mean_value_mapping.h"
 
 namespace morphkit {
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-// Angle differences below this (degrees) count as ties, so that rounding cannot make two
-// operations undo each other forever; the smallest angle itself is compared exactly.
-constexpr double kTie = 1e-9;
-
-double corner(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return angle_between(b - a, c - a) * kDegrees;
-}
+constexpr double kDegrees = 180.0 / kPi;
 
 void add_angles(const Vec2& a, const Vec2& b, const Vec2& c, std::vector<double>& out) {
-  out.push_back(corner(a, b, c));
-  out.push_back(corner(b, c, a));
-  out.push_back(corner(c, a, b));
-}
-
-// Is `after` better than `before` (same length)? Sorted ascending, compared lexicographically:
-// the smallest angle must not drop at all, later ones are compared with a tie tolerance.
-bool better(std::vector<double> after, std::vector<double> before) {
-  std::sort(after.begin(), after.end());
-  std::sort(before.begin(), before.end());
-  if (after.empty() || after.size() != before.size() || after[0] < before[0]) return false;
-  for (std::size_t i = 0; i < after.size(); ++i) {
-    if (after[i] > before[i] + kTie) return true;
-    if (after[i] < before[i] - kTie) return false;
-  }
-  return false;
-}
-
-// A triangle counts as positive only with some margin relative to its size, so that the
-// double-precision check of check_compatible_mesh() (and the JSON round trip) agrees.
-bool positive(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double scale = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-  return orient2(a, b, c) > 1e-12 * scale;
-}
-
-// The squared mean-ratio shape measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) of a
-// counter-clockwise triangle: 4 when equilateral, infinite when degenerate or clockwise.
-double shape_energy(const Vec2& a, const Vec2& b, const Vec2& c) {
-  if (!positive(a, b, c)) return HUGE_VAL;
-  const double e = ((b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm()) /
-                   (std::sqrt(3.0) * orient2(a, b, c));
-  return e * e;
-}
-
-// Up to `rounds` steps from `best` along the central-difference gradient of f (step h), up
-// (sign +1) or down (sign -1): each from `step` halving down to `min_step`, the first point
-// that try_point() accepts (try_point() updates `best`); stops when no step is accepted.
-template <class F, class Try>
-void follow_gradient(const F& f, const Try& try_point, const Vec2& best, double sign, int rounds,
-                     double h, double step, double min_step) {
-  for (int round = 0; round < rounds; ++round) {
-    const Vec2 g(f(best + Vec2(h, 0)) - f(best - Vec2(h, 0)),
-                 f(best + Vec2(0, h)) - f(best - Vec2(0, h)));
-    if (!(g.norm() > 0.0) || !std::isfinite(g.norm())) return;
-    const Vec2 dir = sign * g.normalized();
-    bool stepped = false;
-    for (double s = step; s > min_step && !stepped; s *= 0.5)
-      stepped = try_point(Vec2(best + s * dir));
-    if (!stepped) return;
-  }
+  for (const double x : triangle_angles(a, b, c)) out.push_back(x * kDegrees);
 }
 
 }  // namespace
@@ -121,13 +68,14 @@ CompatibleMesh RefinementMesh::mesh() const {
 std::array<double, 3> RefinementMesh::triangle_angles(int side, int t) const {
   const auto& [a, b, c] = tris_[t];
   const auto& P = pos_[side];
-  return {corner(P[a], P[b], P[c]), corner(P[b], P[c], P[a]), corner(P[c], P[a], P[b])};
+  const std::array<double, 3> r = morphkit::triangle_angles(P[a], P[b], P[c]);
+  return {r[0] * kDegrees, r[1] * kDegrees, r[2] * kDegrees};
 }
 
 double RefinementMesh::triangle_min_angle(int side, int t) const {
   const auto& [a, b, c] = tris_[t];
   const auto& P = pos_[side];
-  return std::min({corner(P[a], P[b], P[c]), corner(P[b], P[c], P[a]), corner(P[c], P[a], P[b])});
+  return morphkit::triangle_min_angle(P[a], P[b], P[c]) * kDegrees;
 }
 
 double RefinementMesh::longest_edge() const {
@@ -153,7 +101,7 @@ double RefinementMesh::interior_angle(int side, int v) const {
   for (const int t : vertex_tris_[v]) {
     const auto& tri = tris_[t];
     const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-    interior += corner(P[v], P[tri[(k + 1) % 3]], P[tri[(k + 2) % 3]]);
+    interior += angle_between(P[tri[(k + 1) % 3]] - P[v], P[tri[(k + 2) % 3]] - P[v]) * kDegrees;
   }
   return interior;
 }
@@ -178,6 +126,12 @@ double RefinementMesh::compatible_corner_limit() const {
     limit = std::min(limit, best);
   }
   return limit;
+}
+
+int RefinementMesh::third_vertex(int t, int a, int b) const {
+  for (const int v : tris_[t])
+    if (v != a && v != b) return v;
+  return -1;
 }
 
 std::array<int, 2> RefinementMesh::edge_triangles(int a, int b) const {
@@ -245,17 +199,13 @@ int RefinementMesh::add_vertex(const Vec2& s, const Vec2& t) {
 std::optional<RefinementMesh::FlipQuad> RefinementMesh::flip_quad(int a, int b) const {
   const auto [t1, t2] = edge_triangles(a, b);
   if (t1 < 0 || t2 < 0) return std::nullopt;
-  const auto third = [&](int t) {
-    for (const int v : tris_[t])
-      if (v != a && v != b) return v;
-    return -1;
-  };
-  const int c = third(t1), d = third(t2);
+  const int c = third_vertex(t1, a, b), d = third_vertex(t2, a, b);
   if (edge_triangles(c, d)[0] >= 0 || edge_triangles(d, c)[0] >= 0) return std::nullopt;
   // t1 = (a, b, c) and t2 = (b, a, d) become (c, a, d) and (d, b, c): positive exactly when the
   // quadrilateral a, d, b, c is strictly convex.
   for (const auto& P : pos_)
-    if (!positive(P[c], P[a], P[d]) || !positive(P[d], P[b], P[c])) return std::nullopt;
+    if (!clearly_positive(P[c], P[a], P[d]) || !clearly_positive(P[d], P[b], P[c]))
+      return std::nullopt;
   return FlipQuad{t1, t2, c, d};
 }
 
@@ -270,19 +220,21 @@ bool RefinementMesh::try_flip(int a, int b) {
     add_angles(P[c], P[a], P[d], after);
     add_angles(P[d], P[b], P[c], after);
   }
-  if (!better(after, before)) return false;
+  if (!angles_improve(after, before)) return false;
   replace_triangle(t1, {c, a, d});
   replace_triangle(t2, {d, b, c});
   return true;
 }
 
-bool RefinementMesh::try_flip_and_smooth(int a, int b) {
+bool RefinementMesh::try_flip_adapting(
+    int a, int b, const std::function<void(const std::array<int, 4>&)>& adapt) {
   const auto flip = flip_quad(a, b);
   if (!flip) return false;
   const auto [t1, t2, c, d] = *flip;
   const std::array<int, 4> quad{a, b, c, d};
   std::vector<int> region;
-  for (const int v : quad) region.insert(region.end(), vertex_tris_[v].begin(), vertex_tris_[v].end());
+  for (const int v : quad)
+    region.insert(region.end(), vertex_tris_[v].begin(), vertex_tris_[v].end());
   std::sort(region.begin(), region.end());
   region.erase(std::unique(region.begin(), region.end()), region.end());
   const auto angles = [&] {
@@ -300,10 +252,9 @@ bool RefinementMesh::try_flip_and_smooth(int a, int b) {
   const std::array<int, 3> old1 = tris_[t1], old2 = tris_[t2];
   replace_triangle(t1, {c, a, d});
   replace_triangle(t2, {d, b, c});
-  for (int sweep = 0; sweep < 2; ++sweep)
-    for (const int v : {c, d, a, b}) smooth_vertex(v);
-  // smooth_vertex() only moves a vertex within its own ring, which lies inside the region.
-  if (better(angles(), before)) return true;
+  adapt(quad);
+  // The four vertices' moves stay within their rings, which lie inside the region.
+  if (angles_improve(angles(), before)) return true;
   replace_triangle(t1, old1);
   replace_triangle(t2, old2);
   for (int k = 0; k < 4; ++k) {
@@ -313,7 +264,16 @@ bool RefinementMesh::try_flip_and_smooth(int a, int b) {
   return false;
 }
 
-int RefinementMesh::flip_from(std::vector<std::array<int, 2>> stack) {
+bool RefinementMesh::flip(int a, int b) {
+  const auto quad = flip_quad(a, b);
+  if (!quad) return false;
+  const auto [t1, t2, c, d] = *quad;
+  replace_triangle(t1, {c, a, d});
+  replace_triangle(t2, {d, b, c});
+  return true;
+}
+
+int RefinementMesh::flip_edges(std::vector<std::array<int, 2>> stack) {
   int flips = 0;
   // Each flip strictly raises the sorted angle vector of its quad, so this terminates; the cap
   // only guards against rounding pathologies.
@@ -341,8 +301,9 @@ int RefinementMesh::flip_all() {
   std::vector<std::array<int, 2>> stack;
   for (int t = num_triangles() - 1; t >= 0; --t)
     for (int k = 2; k >= 0; --k)
-      if (tris_[t][k] < tris_[t][(k + 1) % 3]) stack.push_back({tris_[t][k], tris_[t][(k + 1) % 3]});
-  return flip_from(std::move(stack));
+      if (tris_[t][k] < tris_[t][(k + 1) % 3])
+        stack.push_back({tris_[t][k], tris_[t][(k + 1) % 3]});
+  return flip_edges(std::move(stack));
 }
 
 int RefinementMesh::split_edge(int a, int b) {
@@ -355,13 +316,8 @@ int RefinementMesh::split_edge(int a, int b) {
     std::swap(a, b);
     std::swap(t1, t2);
   }
-  const auto third = [&](int t) {
-    for (const int v : tris_[t])
-      if (v != a && v != b) return v;
-    return -1;
-  };
-  const int c = third(t1);
-  const int d = t2 >= 0 ? third(t2) : -1;
+  const int c = third_vertex(t1, a, b);
+  const int d = t2 >= 0 ? third_vertex(t2, a, b) : -1;
   const Vec2 mid[2] = {0.5 * (pos_[0][a] + pos_[0][b]), 0.5 * (pos_[1][a] + pos_[1][b])};
   // The halves of a sliver can round to a zero or negative area: then the split is refused.
   for (int side = 0; side < 2; ++side) {
@@ -411,186 +367,38 @@ int RefinementMesh::insert_in_triangle(int t, const std::array<double, 3>& w) {
   return m;
 }
 
-bool RefinementMesh::smooth_side(int side, int v) {
-  auto& P = pos_[side];
-  const auto& ring = vertex_tris_[v];
-  // Ring order: in each triangle (v, x, y) counter-clockwise, y follows x around v.
-  std::vector<std::array<int, 2>> pairs;
-  for (const int t : ring) {
-    const auto& tri = tris_[t];
-    const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-    pairs.push_back({tri[(k + 1) % 3], tri[(k + 2) % 3]});
-  }
-  const auto angles_at = [&](const Vec2& p, std::vector<double>& out) {
-    out.clear();
-    bool ok = true;
-    for (const auto& [x, y] : pairs) {
-      ok = ok && positive(p, P[x], P[y]);
-      add_angles(p, P[x], P[y], out);
-    }
-    return ok;
-  };
-  std::vector<double> best_angles, trial;
-  angles_at(P[v], best_angles);
-  Vec2 best = P[v];
-  bool moved = false;
-  const auto try_point = [&](const Vec2& p) {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return false;
-    if (!angles_at(p, trial) || !better(trial, best_angles)) return false;
-    best = p;
-    best_angles = trial;
-    moved = true;
-    return true;
-  };
-
-  if (on_boundary_[v]) {
-    // A boundary Steiner point slides along the straight boundary between its two boundary
-    // neighbours, each mesh on its own: the shape stays, the spacing adapts.
-    const int n = static_cast<int>(boundary_.size());
-    const int i = static_cast<int>(std::find(boundary_.begin(), boundary_.end(), v) - boundary_.begin());
-    const Vec2 a = P[boundary_[(i + n - 1) % n]], b = P[boundary_[(i + 1) % n]];
-    const double len2 = (b - a).squaredNorm();
-    if (!(len2 > 0.0) || std::abs(orient2(a, P[v], b)) > 1e-12 * len2) return false;
-    const double s0 = (P[v] - a).dot(b - a) / len2;
-    for (const double ds : {0.5 - s0, 0.1, -0.1, 0.04, -0.04, 0.01, -0.01}) {
-      const double s = s0 + ds;
-      // Angles do not see size: without the spacing floor a point could creep, sweep after
-      // sweep, into a sharp corner.
-      const double len = std::sqrt(len2);
-      const bool spaced = s * len >= min_spacing_[side] && (1.0 - s) * len >= min_spacing_[side];
-      if (s > 0.05 && s < 0.95 && spaced) try_point(a + s * (b - a));
-    }
-    if (moved) P[v] = best;
-    return moved;
-  }
-
-  Vec2 laplace = Vec2::Zero(), weighted = Vec2::Zero(), bisectors = Vec2::Zero();
-  double area = 0.0, shortest = HUGE_VAL;
-  for (const auto& [x, y] : pairs) {
-    laplace += P[x];
-    shortest = std::min(shortest, (P[x] - P[v]).norm());
-    const double a = orient2(P[v], P[x], P[y]);
-    weighted += a * (P[v] + P[x] + P[y]) / 3.0;
-    area += a;
-    // Angle-based (Zhou-Shimada 2000): rotate v about neighbour x onto the bisector of the ring
-    // polygon's angle at x, between its ring neighbours y (next) and the previous one.
-    int prev = -1;
-    for (const auto& [p, q] : pairs)
-      if (q == x) prev = p;
-    if (prev < 0) continue;
-    const Vec2 to_next = P[y] - P[x], to_prev = P[prev] - P[x];
-    const double half = 0.5 * ccw_angle(to_next, to_prev);
-    const Vec2 u = to_next.normalized();
-    const Vec2 dir(std::cos(half) * u.x() - std::sin(half) * u.y(),
-                   std::sin(half) * u.x() + std::cos(half) * u.y());
-    bisectors += P[x] + (P[v] - P[x]).norm() * dir;
-  }
-  const double n = static_cast<double>(pairs.size());
-  const Vec2 origin = P[v];
-  for (const Vec2& target : {Vec2(bisectors / n), Vec2(weighted / area), Vec2(laplace / n)}) {
-    for (const double step : {1.0, 0.5, 0.25}) {
-      if (try_point(origin + step * (target - origin))) break;
-    }
-  }
-  // Then climb the smallest incident angle (its numerical gradient), the optimisation-based
-  // smoothing that the heuristic positions above cannot replace near caps and needles.
-  const auto smallest = [&](const Vec2& p) {
-    double m = 180.0;
-    for (const auto& [x, y] : pairs) {
-      if (!positive(p, P[x], P[y])) return -1.0;
-      m = std::min({m, corner(p, P[x], P[y]), corner(P[x], P[y], p), corner(P[y], p, P[x])});
-    }
-    return m;
-  };
-  const bool climb = *std::min_element(best_angles.begin(), best_angles.end()) < goal_[side];
-  if (climb) {
-    follow_gradient(smallest, try_point, best, +1.0, 4, 1e-7 * shortest, 0.25 * shortest,
-                    1e-4 * shortest);
-  }
-  if (moved) P[v] = best;
-  return moved;
-}
-
-bool RefinementMesh::smooth_vertex(int v) {
+bool RefinementMesh::move_vertex(int side, int v, const Vec2& p) {
   if (on_boundary_[v] && v < num_input_) return false;
-  const bool s = smooth_side(0, v);
-  const bool t = smooth_side(1, v);
-  return s || t;
-}
-
-int RefinementMesh::smooth_all(int sweeps) {
-  int moves = 0;
-  for (int s = 0; s < sweeps; ++s) {
-    int here = 0;
-    for (int v = 0; v < num_vertices(); ++v) here += smooth_vertex(v);
-    moves += here;
-    if (here == 0) break;
-  }
-  return moves;
-}
-
-bool RefinementMesh::remap_interior(int from_side) {
-  const int to_side = 1 - from_side;
-  std::vector<bool> interior(num_vertices());
-  for (int v = 0; v < num_vertices(); ++v) interior[v] = !on_boundary_[v];
-  std::vector<Vec2> moved = pos_[to_side];
-  try {
-    map_interior_vertices(tris_, pos_[from_side], interior, moved);
-  } catch (const SolverError&) {
-    return false;  // an optional improvement: keep the mesh as it is
-  }
-  return replace_if_better(to_side, std::move(moved));
-}
-
-bool RefinementMesh::replace_if_better(int side, std::vector<Vec2> moved) {
-  double before = 180.0, after = 180.0;
   const auto& P = pos_[side];
-  for (const auto& [a, b, c] : tris_) {
-    if (!positive(moved[a], moved[b], moved[c])) return false;
-    before = std::min({before, corner(P[a], P[b], P[c]), corner(P[b], P[c], P[a]), corner(P[c], P[a], P[b])});
-    after = std::min({after, corner(moved[a], moved[b], moved[c]), corner(moved[b], moved[c], moved[a]),
-                      corner(moved[c], moved[a], moved[b])});
+  for (const int t : vertex_tris_[v]) {
+    std::array<Vec2, 3> q;
+    for (int k = 0; k < 3; ++k) q[k] = tris_[t][k] == v ? p : P[tris_[t][k]];
+    if (!(orient2(q[0], q[1], q[2]) > 0.0)) return false;
   }
-  if (!(after > before)) return false;
-  pos_[side] = std::move(moved);
+  pos_[side][v] = p;
   return true;
 }
 
-bool RefinementMesh::polish_interior(int side, double goal_deg) {
-  const auto& P = pos_[side];
-  std::vector<bool> movable(num_vertices());
-  for (int v = 0; v < num_vertices(); ++v) movable[v] = !on_boundary_[v];
-  // Boundary Steiner points slide along the input edge they lie on, from its first corner
-  // (start) along slide, the vector to its second corner.
+bool RefinementMesh::set_positions(int side, std::vector<Vec2> positions) {
+  if (positions.size() != pos_[side].size()) return false;
+  for (const int v : boundary_)
+    if (v < num_input_ && positions[v] != pos_[side][v]) return false;
+  for (const auto& [a, b, c] : tris_)
+    if (!(orient2(positions[a], positions[b], positions[c]) > 0.0)) return false;
+  pos_[side] = std::move(positions);
+  return true;
+}
+
+std::array<int, 2> RefinementMesh::boundary_neighbours(int v) const {
   const int n = static_cast<int>(boundary_.size());
-  std::vector<Vec2> slide(num_vertices(), Vec2::Zero());
-  std::vector<int> start(num_vertices(), -1);
-  for (int i = 0; i < n; ++i) {
-    const int v = boundary_[i];
-    if (v < num_input_) continue;
-    int j = i, k = i;
-    while (boundary_[j] >= num_input_) j = (j + n - 1) % n;
-    while (boundary_[k] >= num_input_) k = (k + 1) % n;
-    start[v] = boundary_[j];
-    slide[v] = P[boundary_[k]] - P[boundary_[j]];
-  }
-  std::vector<Vec2> moved = polish_angles(tris_, P, movable, goal_deg, 60, slide);
-  for (int v = 0; v < num_vertices(); ++v) {
-    if (start[v] < 0 || moved[v] == P[v]) continue;
-    const Vec2 c0 = P[start[v]], d = slide[v];
-    moved[v] = c0 + (moved[v] - c0).dot(d) / d.squaredNorm() * d;  // back onto the edge line
-  }
-  for (int i = 0; i < n; ++i) {
-    const int a = boundary_[i], b = boundary_[(i + 1) % n];
-    if ((start[a] >= 0 || start[b] >= 0) && !((moved[b] - moved[a]).norm() >= min_spacing_[side]))
-      return false;  // a boundary point slid into its neighbour
-  }
-  return replace_if_better(side, std::move(moved));
+  const int i =
+      static_cast<int>(std::find(boundary_.begin(), boundary_.end(), v) - boundary_.begin());
+  return {boundary_[(i + n - 1) % n], boundary_[(i + 1) % n]};
 }
 
 int RefinementMesh::try_collapse(int v, int u) { return collapse(v, u, nullptr, nullptr); }
 
-int RefinementMesh::collapse_short(int v, int u, const std::function<bool(int, int)>& edge_ok) {
+int RefinementMesh::collapse_if(int v, int u, const std::function<bool(int, int)>& edge_ok) {
   return collapse(v, u, &edge_ok, nullptr);
 }
 
@@ -614,18 +422,13 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
   if (boundary && !floor) return -1;
   const auto [t1, t2] = edge_triangles(v, u);
   if (boundary ? (t1 >= 0) == (t2 >= 0) : (t1 < 0 || t2 < 0)) return -1;
-  const auto third = [&](int t) {
-    for (const int w : tris_[t])
-      if (w != u && w != v) return w;
-    return -1;
-  };
   // Link condition: the only common neighbours are the vertices across the edge.
   const std::vector<int> nv = neighbours(v), nu = neighbours(u);
   std::vector<int> common;
   std::set_intersection(nv.begin(), nv.end(), nu.begin(), nu.end(), std::back_inserter(common));
   std::vector<int> across;
   for (const int t : {t1, t2})
-    if (t >= 0) across.push_back(third(t));
+    if (t >= 0) across.push_back(third_vertex(t, u, v));
   std::sort(across.begin(), across.end());
   if (common != across) return -1;
 
@@ -639,8 +442,7 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
     for (const int w : {u, v})
       for (const int t : vertex_tris_[w]) {
         const auto& [a, b, e] = tris_[t];
-        before = std::min({before, corner(P[a], P[b], P[e]), corner(P[b], P[e], P[a]),
-                           corner(P[e], P[a], P[b])});
+        before = std::min(before, morphkit::triangle_min_angle(P[a], P[b], P[e]) * kDegrees);
       }
     // The triangles around u afterwards: u's own (but t1, t2) and v's with v replaced by u.
     double after_side = 180.0;
@@ -651,14 +453,14 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
         for (int& x : tri)
           if (x == v) x = u;
         const auto& [a, b, e] = tri;
-        if (w == v && !positive(P[a], P[b], P[e])) return -1;
-        after_side = std::min({after_side, corner(P[a], P[b], P[e]), corner(P[b], P[e], P[a]),
-                               corner(P[e], P[a], P[b])});
+        if (w == v && !clearly_positive(P[a], P[b], P[e])) return -1;
+        after_side =
+            std::min(after_side, morphkit::triangle_min_angle(P[a], P[b], P[e]) * kDegrees);
       }
     if (floor && !(after_side >= (*floor)[side])) return -1;
     after = std::min(after, after_side);
   }
-  if (!edge_ok && !floor && !(after > before + kTie)) return -1;
+  if (!edge_ok && !floor && !(after > before + kAngleTie)) return -1;
 
   const std::vector<int> around = vertex_tris_[v];
   for (const int t : around) {
@@ -689,144 +491,6 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
   vertex_tris_.pop_back();
   on_boundary_.pop_back();
   return result;
-}
-
-int RefinementMesh::ideal_triangles(int v) const {
-  if (!on_boundary_[v]) return 6;
-  const double corner = 0.5 * (interior_angle(0, v) + interior_angle(1, v));
-  return std::max(1, static_cast<int>(std::lround(corner / 60.0)));
-}
-
-bool RefinementMesh::try_valence_flip(int a, int b) {
-  const auto quad = flip_quad(a, b);
-  if (!quad) return false;
-  const auto [t1, t2, c, d] = *quad;
-  const auto deviation = [&](int v, int change) {
-    const int k = static_cast<int>(vertex_tris_[v].size()) + change - ideal_triangles(v);
-    return k * k;
-  };
-  const int before = deviation(a, 0) + deviation(b, 0) + deviation(c, 0) + deviation(d, 0);
-  const int after = deviation(a, -1) + deviation(b, -1) + deviation(c, 1) + deviation(d, 1);
-  // Shape: the squared mean-ratio measure of the two triangles, summed over both meshes.
-  double shape_before = 0.0, shape_after = 0.0;
-  for (const auto& P : pos_) {
-    shape_before += shape_energy(P[a], P[b], P[c]) + shape_energy(P[b], P[a], P[d]);
-    shape_after += shape_energy(P[c], P[a], P[d]) + shape_energy(P[d], P[b], P[c]);
-  }
-  if (after > before || (after == before && !(shape_after < shape_before * (1.0 - 1e-9))) ||
-      (after < before && shape_after > 4.0 * shape_before))
-    return false;
-  replace_triangle(t1, {c, a, d});
-  replace_triangle(t2, {d, b, c});
-  return true;
-}
-
-int RefinementMesh::valence_flip_all() {
-  int flips = 0;
-  for (int sweep = 0; sweep < 10; ++sweep) {
-    int here = 0;
-    for (int t = 0; t < num_triangles(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const int a = tris_[t][k], b = tris_[t][(k + 1) % 3];
-        if (a < b) here += try_valence_flip(a, b);
-      }
-    flips += here;
-    if (here == 0) break;
-  }
-  return flips;
-}
-
-bool RefinementMesh::relax_vertex(int side, int v) {
-  if (on_boundary_[v] && v < num_input_) return false;
-  auto& P = pos_[side];
-  const auto& ring = vertex_tris_[v];
-  // The local energy: the sum over v's triangles of the squared mean-ratio shape measure
-  // E = (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area), 2 for an equilateral triangle and infinite
-  // for a degenerate one (a barrier: no step can fold a triangle).
-  const auto energy = [&](const Vec2& p) {
-    double sum = 0.0;
-    for (const int t : ring) {
-      const auto& tri = tris_[t];
-      const auto at = [&](int x) -> const Vec2& { return x == v ? p : P[x]; };
-      sum += shape_energy(at(tri[0]), at(tri[1]), at(tri[2]));
-    }
-    return sum;
-  };
-  bool on_line = false;  // a boundary Steiner point, which moves along its boundary line
-  Vec2 target = Vec2::Zero();
-  if (on_boundary_[v]) {
-    const int n = static_cast<int>(boundary_.size());
-    const auto at = std::find(boundary_.begin(), boundary_.end(), v);
-    const int i = static_cast<int>(at - boundary_.begin());
-    target = 0.5 * (P[boundary_[(i + n - 1) % n]] + P[boundary_[(i + 1) % n]]);
-    on_line = true;
-  } else {
-    double area = 0.0;
-    for (const int t : ring) {
-      const auto& [a, b, c] = tris_[t];
-      const double w = orient2(P[a], P[b], P[c]);
-      target += w * (P[a] + P[b] + P[c]) / 3.0;
-      area += w;
-    }
-    if (!(area > 0.0)) return false;
-    target /= area;
-  }
-  double shortest = HUGE_VAL;
-  for (const int t : ring)
-    for (const int x : tris_[t])
-      if (x != v) shortest = std::min(shortest, (P[x] - P[v]).norm());
-  Vec2 best = P[v];
-  double best_e = energy(best);
-  bool moved = false;
-  const auto try_point = [&](const Vec2& p) {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return false;
-    const double e = energy(p);
-    if (!(e < best_e * (1.0 - 1e-12))) return false;
-    best = p;
-    best_e = e;
-    moved = true;
-    return true;
-  };
-  for (const double step : {1.0, 0.5, 0.25})
-    if (try_point(P[v] + step * (target - P[v]))) break;
-  // Then descend the energy along its numerical gradient (inside only: the measure does not see
-  // size, and a boundary point that followed it could creep into a sharp corner).
-  if (!on_line) {
-    follow_gradient(energy, try_point, best, -1.0, 3, 1e-6 * shortest, 0.5 * shortest,
-                    1e-3 * shortest);
-  }
-  if (moved) P[v] = best;
-  return moved;
-}
-
-void RefinementMesh::improve_around(int v, int* flips, int* moves) {
-  std::vector<int> region = neighbours(v);
-  region.push_back(v);
-  for (const int u : neighbours(v)) {
-    const std::vector<int> more = neighbours(u);
-    region.insert(region.end(), more.begin(), more.end());
-  }
-  std::sort(region.begin(), region.end());
-  region.erase(std::unique(region.begin(), region.end()), region.end());
-  const auto local_flips = [&] {
-    std::vector<std::array<int, 2>> stack;
-    for (const int u : region)
-      for (const int t : vertex_tris_[u])
-        for (int k = 0; k < 3; ++k) stack.push_back({tris_[t][k], tris_[t][(k + 1) % 3]});
-    std::sort(stack.begin(), stack.end());
-    stack.erase(std::unique(stack.begin(), stack.end()), stack.end());
-    return flip_from(std::move(stack));
-  };
-  int f = local_flips(), m = 0;
-  for (int sweep = 0; sweep < 3; ++sweep) {
-    int here = 0;
-    for (const int u : region) here += smooth_vertex(u);
-    m += here;
-    if (here == 0) break;
-    f += local_flips();
-  }
-  if (flips) *flips += f;
-  if (moves) *moves += m;
 }
 
 }  // namespace morphkit

@@ -11,11 +11,11 @@
 namespace morphkit {
 
 /// A compatible mesh pair open to the local operations of refinement (thesis 3.4, after
-/// Surazhsky-Gotsman 2004): edge flips, edge splits, point insertion and vertex smoothing, each
-/// applied to both meshes at once so that they keep one connectivity. Every operation either keeps
-/// every triangle counter-clockwise with positive area in both meshes or leaves the mesh unchanged,
-/// so a valid input stays valid (check_compatible_mesh()) after any sequence of them.
-/// Angles are in degrees; `side` 0 is the source mesh, 1 the target mesh.
+/// Surazhsky-Gotsman 2004): edge flips, edge splits, point insertion, vertex moves and edge
+/// contraction, each applied to both meshes at once so that they keep one connectivity. Every
+/// operation either keeps every triangle counter-clockwise with positive area in both meshes or
+/// leaves the mesh unchanged, so a valid input stays valid (check_compatible_mesh()) after any
+/// sequence of them. Angles are in degrees; `side` 0 is the source mesh, 1 the target mesh.
 class RefinementMesh {
 public:
   /// @throws InvalidInput with the problem of check_compatible_mesh() if `mesh` is not valid.
@@ -59,15 +59,32 @@ public:
 
   /// Flips the interior edge a-b when the quadrilateral around it is strictly convex in both
   /// meshes and the sorted angles of its two triangles over both meshes improve lexicographically
-  /// (the smallest first). @return whether it flipped; false also when a-b is not an interior edge.
+  /// (the smallest first; angles_improve()). @return whether it flipped; false also when a-b is
+  /// not an interior edge.
   bool try_flip(int a, int b);
-  /// Like try_flip(), but the angles are compared after smoothing the quadrilateral's four
-  /// vertices in the flipped mesh, over all triangles around them (both meshes); otherwise the
-  /// flip and the moves are undone. Finds flips that pay off only once the vertices adapt.
-  bool try_flip_and_smooth(int a, int b);
+  /// Flips the interior edge a-b when the quadrilateral a, d, b, c around it (triangles
+  /// (a, b, c) and (b, a, d)) is strictly convex in both meshes and c-d is no edge yet, then
+  /// calls adapt({a, b, c, d}), which may move those four vertices only (by move_vertex()), and
+  /// keeps both when the sorted angles over both meshes of all triangles around the four improve
+  /// (angles_improve()); otherwise the flip and the moves are undone exactly. Finds flips that
+  /// pay off only once the vertices adapt. @return whether it kept them.
+  bool try_flip_adapting(int a, int b, const std::function<void(const std::array<int, 4>&)>& adapt);
+  /// Flips the interior edge a-b unconditionally when the flip is possible (as
+  /// try_flip_adapting(): convex in both meshes, c-d no edge yet). @return whether it flipped.
+  bool flip(int a, int b);
+  /// The flip of interior edge a-b: triangles t1 = (a, b, c) and t2 = (b, a, d), when flip()
+  /// would flip it (c-d is not an edge yet and the quadrilateral a, d, b, c is strictly convex,
+  /// clearly_positive(), in both meshes); nothing otherwise.
+  struct FlipQuad {
+    int t1, t2, c, d;
+  };
+  std::optional<FlipQuad> flip_quad(int a, int b) const;
   /// try_flip() on every interior edge until none flips (edges re-checked around each flip).
   /// @return the number of flips.
   int flip_all();
+  /// try_flip() on the given edges (pairs of vertices; the last first), pushing the four outer
+  /// edges of each flipped quadrilateral, until none is left. @return the number of flips.
+  int flip_edges(std::vector<std::array<int, 2>> edges);
   /// Inserts the midpoint of edge a-b in both meshes (a boundary edge too: the new vertex joins
   /// `boundary` between a and b). @return the new vertex, or -1 (mesh unchanged) when rounding
   /// would give a half of a sliver a non-positive area. @throws InvalidInput if a-b is no edge.
@@ -77,32 +94,13 @@ public:
   /// barycentric coordinates (thesis 3.3.2), and they keep it inside the corresponding triangle.
   /// @return the new vertex, or -1 (mesh unchanged) when rounding would put it on an edge.
   int insert_in_triangle(int t, const std::array<double, 3>& barycentric);
-  /// Moves vertex v, in each mesh separately, to the best of an angle-based (Zhou-Shimada), an
-  /// area-weighted and a Laplacian position (or part of the way), then up the numerical gradient
-  /// of its smallest incident angle, keeping a move only when every incident triangle stays
-  /// positive and the sorted incident angles improve (the smallest never drops). A boundary
-  /// Steiner point (index >= num_input_vertices) slides along the straight boundary between its
-  /// two boundary neighbours, no closer to either than min_spacing(); input boundary vertices
-  /// never move.
-  /// @return whether it moved.
-  bool smooth_vertex(int v);
-  /// Vertices whose incident angles in mesh `side` are all at least `degrees` skip the
-  /// (costly) gradient step of smooth_vertex() there. Default 180: every vertex takes it.
-  void set_smoothing_goal(int side, double degrees) { goal_[side] = degrees; }
-  /// smooth_vertex() over all vertices, up to `sweeps` times (fewer once nothing moves). @return the number of moves.
-  int smooth_all(int sweeps = 3);
-
-  /// Re-places every interior vertex of mesh 1 - from_side by the mean value coordinates it has
-  /// in mesh from_side (thesis 3.3.2, eqs. 3.3-3.6; boundary vertices fixed), so that the second
-  /// mesh copies the first's local shapes, and keeps it only if every triangle stays positive and
-  /// that mesh's smallest angle rises. @return whether it was kept.
-  bool remap_interior(int from_side);
-  /// Moves every interior vertex of mesh `side` at once by polish_angles() (goal `goal_deg`),
-  /// each boundary Steiner point sliding along the input edge it lies on (input vertices fixed),
-  /// and keeps the result only if every triangle stays positive, no boundary point comes closer
-  /// than min_spacing() to its neighbour, and that mesh's smallest angle rises.
-  /// @return whether it was kept.
-  bool polish_interior(int side, double goal_deg);
+  /// Moves vertex v of mesh `side` to p when every triangle around it stays clearly positive
+  /// there (clearly_positive()); the caller keeps boundary points on the boundary (input
+  /// boundary vertices are refused). @return whether it moved.
+  bool move_vertex(int side, int v, const Vec2& p);
+  /// Takes `positions` (#vertices) for mesh `side` when every triangle is clearly positive with
+  /// them and every input boundary vertex keeps its place. @return whether it did.
+  bool set_positions(int side, std::vector<Vec2> positions);
   /// Removes the interior Steiner vertex v (index >= num_input_vertices, not on the boundary) by
   /// contracting edge v-u onto u in both meshes, when the result is a valid disk (u and v share
   /// exactly the two neighbours across the edge), every changed triangle stays positive in both
@@ -118,61 +116,38 @@ public:
   /// new edge must be at most that long in both meshes. Coarsening once a target holds.
   /// @return as try_collapse().
   int try_collapse_keeping(int v, int u, const std::array<double, 2>& floor, double max_edge = 0.0);
-  /// Isotropic remeshing (Botsch-Kobbelt 2004, applied to both meshes at once): contracts the
-  /// edge v-u onto u like try_collapse() (same link condition, every changed triangle positive in
-  /// both meshes) but instead of the angle condition requires edge_ok(u, w) for every neighbour
-  /// w of v (the edges u-w afterwards, e.g. not too long). @return as try_collapse().
-  int collapse_short(int v, int u, const std::function<bool(int, int)>& edge_ok);
-  /// Flips the interior edge a-b when the quadrilateral around it is strictly convex in both
-  /// meshes and the flip brings its four vertices closer to their ideal valence: the sum of
-  /// squared differences between a vertex's triangle count and its ideal (6 inside; at a boundary
-  /// vertex its corner, averaged over both meshes, over 60 degrees, at least 1) drops.
-  /// Connectivity only: angles may drop until the vertices are relaxed. @return whether it
-  /// flipped.
-  bool try_valence_flip(int a, int b);
-  /// try_valence_flip() on every interior edge, sweeping until none flips (at most 10 sweeps).
-  /// @return the number of flips.
-  int valence_flip_all();
-  /// Moves vertex v in mesh `side` to lower the sum, over its triangles, of the squared
-  /// mean-ratio shape measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) (2 when equilateral,
-  /// infinite when degenerate, so no move folds a triangle): first toward the area-weighted
-  /// centroid of its triangles' centroids (the whole way, half or a quarter), then down the
-  /// measure's numerical gradient. A boundary Steiner point moves only toward the midpoint of
-  /// its boundary neighbours (on its straight boundary); input boundary vertices never move.
-  /// Angles may drop (shape relaxation, not the angle-guarded smooth_vertex()).
-  /// @return whether it moved.
-  bool relax_vertex(int side, int v);
-  /// Flips around and smooths the vertices within two rings of `v` (after an insertion).
-  void improve_around(int v, int* flips, int* moves);
+  /// Contracts the interior Steiner edge v-u onto u like try_collapse() (same link condition,
+  /// every changed triangle positive in both meshes) but instead of the angle condition requires
+  /// edge_ok(u, w) for every neighbour w of v (the edges u-w afterwards, e.g. not too long).
+  /// @return as try_collapse().
+  int collapse_if(int v, int u, const std::function<bool(int, int)>& edge_ok);
   /// Neighbours of v (each once, ascending).
   std::vector<int> neighbours(int v) const;
   /// Triangles with directed edge a->b and b->a (-1 where there is none).
   std::array<int, 2> edge_triangles(int a, int b) const;
+  /// Triangles around vertex v (indices into triangle()).
+  const std::vector<int>& vertex_triangles(int v) const { return vertex_tris_[v]; }
+  /// All triangles (counter-clockwise in both meshes) and all positions of one mesh.
+  const std::vector<std::array<int, 3>>& triangles() const { return tris_; }
+  const std::vector<Vec2>& positions(int side) const { return pos_[side]; }
+  int num_input_vertices() const { return num_input_; }
+  /// The boundary vertices before and after boundary vertex v along boundary().
+  std::array<int, 2> boundary_neighbours(int v) const;
+  /// Interior angle of the boundary polygon at boundary vertex v in one mesh, degrees: the sum
+  /// of the triangle corners at v.
+  double interior_angle(int side, int v) const;
 
 private:
-  /// Interior angle of the boundary polygon at boundary vertex v in one mesh, degrees.
-  double interior_angle(int side, int v) const;
-  /// Takes `moved` as mesh `side`'s positions if every triangle stays positive there and its
-  /// smallest angle rises. @return whether it did.
-  bool replace_if_better(int side, std::vector<Vec2> moved);
   void replace_triangle(int t, const std::array<int, 3>& tri);
   void remove_triangle(int t);
   int add_triangle(const std::array<int, 3>& tri);
   int add_vertex(const Vec2& s, const Vec2& t);
-  bool smooth_side(int side, int v);
-  int flip_from(std::vector<std::array<int, 2>> stack);
-  /// try_collapse() with edge_ok and floor nullptr, collapse_short() with edge_ok,
+  /// try_collapse() with edge_ok and floor nullptr, collapse_if() with edge_ok,
   /// try_collapse_keeping() with floor.
   int collapse(int v, int u, const std::function<bool(int, int)>* edge_ok,
                const std::array<double, 2>* floor);
-  /// Ideal triangle count at vertex v (see try_valence_flip()).
-  int ideal_triangles(int v) const;
-  /// The flip of interior edge a-b: triangles t1 = (a, b, c) and t2 = (b, a, d), when c-d is not
-  /// an edge yet and the quadrilateral a, d, b, c is strictly convex in both meshes.
-  struct FlipQuad {
-    int t1, t2, c, d;
-  };
-  std::optional<FlipQuad> flip_quad(int a, int b) const;
+  /// The vertex of triangle t that is neither a nor b.
+  int third_vertex(int t, int a, int b) const;
 
   std::vector<Vec2> pos_[2];
   std::vector<std::array<int, 3>> tris_;
@@ -180,7 +155,6 @@ private:
   std::vector<char> on_boundary_;
   std::vector<int> boundary_;
   int num_input_ = 0;
-  double goal_[2] = {180.0, 180.0};
   double min_spacing_[2] = {0.0, 0.0};
 };
 

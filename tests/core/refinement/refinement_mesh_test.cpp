@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Property tests of RefinementMesh: each local operation alone (flip, split, insertion, smoothing,
-// collapse, polish) keeps random valid compatible meshes valid after every single application,
-// and flips, smoothing, collapses and polishing never lower the smallest angle; the compatible
-// corner limit bounds them.
+// Property tests of RefinementMesh: each local operation alone (flip, split, insertion, vertex
+// move, collapse) keeps random valid compatible meshes valid after every single application,
+// and flips and collapses never lower the smallest angle; the compatible corner limit bounds
+// them.
 #include "core/refinement/refinement_mesh.h"
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/geometry/pi.h"
 #include "core/refinement/compatible_refinement.h"
 #include "core/triangulation/check_compatible_mesh.h"
 #include "refinement_cases.h"
@@ -129,97 +130,6 @@ TEST_CASE("refinement_mesh: insertions in triangles stay valid in both meshes") 
   }
 }
 
-TEST_CASE("refinement_mesh: smoothing alone stays valid, moves no boundary vertex and never "
-          "lowers either mesh's minimum angle") {
-  int moves = 0;
-  for (const MeshCase& c : cases()) {
-    RefinementMesh m(c.mesh);
-    // Interior vertices to smooth: insert a few (the corpus meshes have almost none).
-    for (int step = 0; step < 6; ++step) m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
-    const CompatibleMesh start = m.mesh();
-    for (int v = 0; v < m.num_vertices(); ++v) {
-      const double s = m.min_angle(0), t = m.min_angle(1);
-      moves += m.smooth_vertex(v);
-      require_valid(m, c.name);
-      REQUIRE(m.min_angle(0) >= s);
-      REQUIRE(m.min_angle(1) >= t);
-    }
-    const CompatibleMesh end = m.mesh();
-    for (int v = 0; v < end.num_input_vertices; ++v) {
-      REQUIRE(end.source.row(v) == start.source.row(v));
-      REQUIRE(end.target.row(v) == start.target.row(v));
-    }
-  }
-  CHECK(moves > 0);
-}
-
-TEST_CASE(
-    "refinement_mesh: polishing alone stays valid, keeps the boundary on the polygon and raises "
-    "the polished mesh's minimum angle") {
-  int kept = 0, slid = 0;
-  for (const MeshCase& c : cases()) {
-    RefinementMesh m(c.mesh);
-    add_midpoints(m);
-    for (int step = 0; step < 6; ++step)
-      m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
-    const int inputs = m.num_vertices() - m.num_steiner();
-    for (int side = 0; side < 2; ++side) {
-      const CompatibleMesh start = m.mesh();
-      const double before = m.min_angle(side), other = m.min_angle(1 - side);
-      // The goal, else a little above the minimum (as refine_compatible_mesh() does).
-      const bool polished =
-          m.polish_interior(side, 30.0) || m.polish_interior(side, std::min(before + 0.5, 59.0));
-      kept += polished;
-      require_valid(m, c.name);
-      const CompatibleMesh end = m.mesh();
-      const Eigen::MatrixXd& was = side == 0 ? start.source : start.target;
-      const Eigen::MatrixXd& is = side == 0 ? end.source : end.target;
-      // Kept only with a higher minimum; the other mesh and every input vertex stay as they
-      // were, and each boundary Steiner point stays on its input edge, in order.
-      if (polished)
-        REQUIRE(m.min_angle(side) > before);
-      else
-        REQUIRE(is == was);
-      REQUIRE(m.min_angle(1 - side) == other);
-      REQUIRE(((side == 0 ? end.target : end.source) == (side == 0 ? start.target : start.source)));
-      const int n = static_cast<int>(end.boundary.size());
-      for (int i = 0; i < n; ++i) {
-        const int v = end.boundary[i];
-        if (v < inputs) {
-          REQUIRE(is.row(v) == was.row(v));
-          continue;
-        }
-        int j = i, k = i;
-        while (end.boundary[j] >= inputs) j = (j + n - 1) % n;
-        while (end.boundary[k] >= inputs) k = (k + 1) % n;
-        const Eigen::Vector2d a = is.row(end.boundary[j]), b = is.row(end.boundary[k]);
-        const Eigen::Vector2d p = is.row(v), q = is.row(end.boundary[(i + 1) % n]);
-        const double len2 = (b - a).squaredNorm();
-        REQUIRE(std::abs((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) <= 1e-12 * len2);
-        REQUIRE((p - a).dot(b - a) > 0.0);
-        REQUIRE((q - p).dot(b - a) > 0.0);  // before the next boundary vertex along the edge
-        slid += is.row(v) != was.row(v);
-      }
-    }
-  }
-  CHECK(kept > 10);
-  CHECK(slid > 10);
-}
-
-TEST_CASE("refinement_mesh: flips with smoothing stay valid and never lower the minimum angle") {
-  for (const MeshCase& c : cases()) {
-    RefinementMesh m(c.mesh);
-    for (int step = 0; step < 6; ++step) m.insert_in_triangle((3 * step) % m.num_triangles(), {0.6, 0.2, 0.2});
-    for (int t = 0; t < m.num_triangles(); ++t) {
-      const double before = both_min(m);
-      const auto tri = m.triangle(t);
-      if (!m.try_flip_and_smooth(tri[0], tri[1])) continue;
-      require_valid(m, c.name);
-      REQUIRE(both_min(m) >= before);
-    }
-  }
-}
-
 TEST_CASE("refinement_mesh: an invalid mesh is refused with InvalidInput") {
   morphkit::CompatibleMesh mesh = morphkit::test::random_meshes(1).front().mesh;
   std::swap(mesh.triangles(0, 0), mesh.triangles(0, 1));  // flipped triangle
@@ -238,7 +148,7 @@ TEST_CASE("refinement_mesh: the corner limit is the smallest boundary corner ang
   mesh.num_input_vertices = 3;
   RefinementMesh m(mesh);
   CHECK(m.corner_limit(0) == Approx(45.0));
-  CHECK(m.corner_limit(1) == Approx(std::atan2(1.0, 2.0) * 180.0 / 3.14159265358979323846));
+  CHECK(m.corner_limit(1) == Approx(std::atan2(1.0, 2.0) * 180.0 / morphkit::kPi));
   CHECK(m.corner_limit(0) == m.min_angle(0));
 }
 
@@ -260,7 +170,7 @@ TEST_CASE("refinement_mesh: the compatible corner limit of one triangle pair") {
   mesh.boundary = {0, 1, 2};
   mesh.num_input_vertices = 3;
   RefinementMesh m(mesh);
-  const double expected = std::atan2(1.0, 2.0) * 180.0 / 3.14159265358979323846;
+  const double expected = std::atan2(1.0, 2.0) * 180.0 / morphkit::kPi;
   CHECK(m.compatible_corner_limit() == Approx(expected));
 }
 
@@ -285,7 +195,7 @@ TEST_CASE("refinement_mesh: no compatible mesh beats its compatible corner limit
 }
 
 // Inserts eight points, then collapses every Steiner vertex it can, by try_collapse() or, with
-// `short_edges`, by collapse_short() with an edge test that accepts everything (after checking
+// `short_edges`, by collapse_if() with an edge test that accepts everything (after checking
 // that one refusing everything refuses the collapse); checks each collapse and that the input
 // vertices stay. try_collapse() must also never lower the minimum angle. @return the collapses.
 int collapse_each(const MeshCase& c, bool short_edges) {
@@ -301,8 +211,8 @@ int collapse_each(const MeshCase& c, bool short_edges) {
     for (const int u : m.neighbours(v)) {
       const double before = both_min(m);
       const int n = m.num_vertices(), t = m.num_triangles();
-      if (short_edges) REQUIRE(m.collapse_short(v, u, none) == -1);
-      const int w = short_edges ? m.collapse_short(v, u, any) : m.try_collapse(v, u);
+      if (short_edges) REQUIRE(m.collapse_if(v, u, none) == -1);
+      const int w = short_edges ? m.collapse_if(v, u, any) : m.try_collapse(v, u);
       if (w < 0) {
         REQUIRE(m.num_vertices() == n);
         continue;
@@ -323,14 +233,15 @@ int collapse_each(const MeshCase& c, bool short_edges) {
   return collapses;
 }
 
-TEST_CASE("refinement_mesh: collapses alone stay valid, keep the input vertices and never "
-          "lower the minimum angle") {
+TEST_CASE(
+    "refinement_mesh: collapses alone stay valid, keep the input vertices and never "
+    "lower the minimum angle") {
   int collapses = 0;
   for (const MeshCase& c : cases()) collapses += collapse_each(c, false);
   CHECK(collapses > 0);
 }
 
-TEST_CASE("refinement_mesh: short-edge collapses stay valid and respect their edge test") {
+TEST_CASE("refinement_mesh: guarded collapses stay valid and respect their edge test") {
   int collapses = 0;
   for (const MeshCase& c : cases()) collapses += collapse_each(c, true);
   CHECK(collapses > 0);
@@ -344,54 +255,6 @@ TEST_CASE("refinement_mesh: input and boundary vertices are never collapsed") {
       for (const int u : m.neighbours(v)) REQUIRE(m.try_collapse(v, u) == -1);
     }
   }
-}
-
-TEST_CASE("refinement_mesh: valence flips alone stay valid and bring valences closer to ideal") {
-  int total = 0;
-  for (const MeshCase& c : cases()) {
-    RefinementMesh m(c.mesh);
-    add_midpoints(m);
-    for (int t = 0; t < m.num_triangles(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        const auto tri = m.triangle(t);
-        if (!m.try_valence_flip(tri[k], tri[(k + 1) % 3])) continue;
-        ++total;
-        require_valid(m, c.name);
-      }
-    }
-    m.valence_flip_all();
-    require_valid(m, c.name);
-    // At a fixed point no edge flips any more.
-    for (int t = 0; t < m.num_triangles(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const auto tri = m.triangle(t);
-        CHECK_FALSE(m.try_valence_flip(tri[k], tri[(k + 1) % 3]));
-      }
-  }
-  CHECK(total > 0);
-}
-
-TEST_CASE("refinement_mesh: relaxation alone stays valid and moves no input boundary vertex") {
-  int moves = 0;
-  for (const MeshCase& c : cases()) {
-    RefinementMesh m(c.mesh);
-    add_midpoints(m);
-    const CompatibleMesh start = m.mesh();
-    for (int sweep = 0; sweep < 3; ++sweep)
-      for (int v = 0; v < m.num_vertices(); ++v)
-        for (int side = 0; side < 2; ++side) {
-          if (!m.relax_vertex(side, v)) continue;
-          ++moves;
-          require_valid(m, c.name);
-        }
-    const CompatibleMesh end = m.mesh();
-    for (const int v : start.boundary) {
-      if (v >= start.num_input_vertices) continue;
-      REQUIRE(end.source.row(v) == start.source.row(v));
-      REQUIRE(end.target.row(v) == start.target.row(v));
-    }
-  }
-  CHECK(moves > 0);
 }
 
 }  // namespace
@@ -448,3 +311,79 @@ TEST_CASE("refinement_mesh: a floor above every angle refuses every collapse") {
       for (const int u : m.neighbours(v)) REQUIRE(m.try_collapse_keeping(v, u, {61.0, 61.0}) == -1);
   }
 }
+
+namespace {
+
+TEST_CASE("refinement_mesh: vertex moves refuse folds and input boundary vertices") {
+  int moved = 0;
+  for (const MeshCase& c : morphkit::test::random_meshes(12, 9)) {
+    RefinementMesh m(c.mesh);
+    add_midpoints(m);
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      for (int side = 0; side < 2; ++side) {
+        const Eigen::Vector2d was = m.position(side, v);
+        // Onto a neighbour: every triangle there but one degenerates or folds.
+        const int u = m.neighbours(v).front();
+        REQUIRE_FALSE(m.move_vertex(side, v, m.position(side, u)));
+        REQUIRE(m.position(side, v) == was);
+        // A tiny move keeps the ring positive, allowed for all but input boundary vertices.
+        const bool fixed = m.is_boundary_vertex(v) && v < m.num_input_vertices();
+        const Eigen::Vector2d nudged =
+            m.is_boundary_vertex(v)
+                ? was
+                : Eigen::Vector2d(was + 1e-9 * m.longest_edge() * Eigen::Vector2d(1, 0));
+        const bool ok = m.move_vertex(side, v, nudged);
+        if (fixed) REQUIRE_FALSE(ok);
+        moved += ok;
+        require_valid(m, c.name);
+      }
+    }
+    // set_positions() refuses a fold and a moved input boundary vertex, takes the same positions.
+    std::vector<morphkit::Vec2> p = m.positions(0);
+    REQUIRE(m.set_positions(0, p));
+    const int b = m.boundary().front();
+    p[b] += morphkit::Vec2(1e-9, 0);
+    REQUIRE_FALSE(m.set_positions(0, p));
+    p = m.positions(0);
+    const auto& tri = m.triangle(0);
+    p[tri[0]] = p[tri[1]];
+    REQUIRE_FALSE(m.set_positions(0, p));
+  }
+  CHECK(moved > 0);
+}
+
+TEST_CASE("refinement_mesh: a flip with adaptation that does not pay off is undone exactly") {
+  int kept = 0, undone = 0;
+  for (const MeshCase& c : morphkit::test::random_meshes(12, 21)) {
+    RefinementMesh m(c.mesh);
+    add_midpoints(m);
+    for (int t = 0; t < m.num_triangles(); ++t) {
+      const CompatibleMesh before = m.mesh();
+      const double angle = both_min(m);
+      const auto tri = m.triangle(t);
+      // The adaptation pulls the first vertex of the quad a little toward the second, where
+      // allowed; the result is kept only when the angles improve.
+      const bool flipped = m.try_flip_adapting(tri[0], tri[1], [&](const std::array<int, 4>& q) {
+        for (int side = 0; side < 2; ++side) {
+          const morphkit::Vec2 p = m.position(side, q[0]), r = m.position(side, q[1]);
+          m.move_vertex(side, q[0], p + 0.05 * (r - p));
+        }
+      });
+      require_valid(m, c.name);
+      if (flipped) {
+        ++kept;
+        REQUIRE(both_min(m) >= angle);
+        continue;
+      }
+      ++undone;
+      const CompatibleMesh after = m.mesh();
+      REQUIRE(after.triangles == before.triangles);
+      REQUIRE(after.source == before.source);
+      REQUIRE(after.target == before.target);
+    }
+  }
+  CHECK(kept > 0);
+  CHECK(undone > 0);
+}
+
+}  // namespace
