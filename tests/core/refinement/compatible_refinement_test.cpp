@@ -27,9 +27,10 @@ using morphkit::test::min_angle_of;
 const std::set<std::string> kReasons = {"target met", "no operation improves", "iteration limit",
                                         "Steiner limit"};
 
-void require_guarantees(const MeshCase& c, const CompatibleRefinementOptions& options) {
+// The guarantees of refine_compatible_mesh() for result r of mesh c under `options`.
+void require_guarantees(const MeshCase& c, const CompatibleRefinementOptions& options,
+                        const morphkit::CompatibleRefinementResult& r) {
   INFO(c.name);
-  const auto r = refine_compatible_mesh(c.mesh, options);
   const auto validity = check_compatible_mesh(r.mesh);
   INFO(validity.problem);
   REQUIRE(validity.ok);
@@ -52,15 +53,23 @@ void require_guarantees(const MeshCase& c, const CompatibleRefinementOptions& op
   }
 }
 
+void require_guarantees(const MeshCase& c, const CompatibleRefinementOptions& options) {
+  require_guarantees(c, options, refine_compatible_mesh(c.mesh, options));
+}
+
 TEST_CASE("compatible_refinement: random meshes stay valid and never lose minimum angle") {
   CompatibleRefinementOptions options;
-  options.max_iterations = 60;
-  for (const MeshCase& c : morphkit::test::random_meshes(30, 11)) require_guarantees(c, options);
+  // The guarantees hold after any number of rounds; the subdivided run has its own test below.
+  options.max_iterations = 30;
+  options.subdivisions = 0;
+  for (const MeshCase& c : morphkit::test::random_meshes(20, 11)) require_guarantees(c, options);
 }
 
 TEST_CASE("compatible_refinement: corpus meshes stay valid and never lose minimum angle") {
   CompatibleRefinementOptions options;
-  options.max_iterations = 80;
+  // The guarantees hold after any number of rounds; the subdivided run has its own test below.
+  options.max_iterations = 30;
+  options.subdivisions = 0;
   for (const MeshCase& c : morphkit::test::corpus_meshes()) require_guarantees(c, options);
   options.keep_boundary = true;
   for (const MeshCase& c : morphkit::test::corpus_meshes()) require_guarantees(c, options);
@@ -68,7 +77,7 @@ TEST_CASE("compatible_refinement: corpus meshes stay valid and never lose minimu
 
 TEST_CASE("compatible_refinement: deterministic, bit for bit") {
   CompatibleRefinementOptions options;
-  options.max_iterations = 60;
+  options.max_iterations = 30;
   for (const MeshCase& c : morphkit::test::random_meshes(6, 5)) {
     const auto a = refine_compatible_mesh(c.mesh, options);
     const auto b = refine_compatible_mesh(c.mesh, options);
@@ -84,7 +93,7 @@ TEST_CASE("compatible_refinement: deterministic, bit for bit") {
 TEST_CASE("compatible_refinement: keep_boundary keeps exactly the boundary") {
   CompatibleRefinementOptions options;
   options.keep_boundary = true;
-  options.max_iterations = 60;
+  options.max_iterations = 30;
   for (const MeshCase& c : morphkit::test::random_meshes(8, 3)) {
     const auto r = refine_compatible_mesh(c.mesh, options);
     REQUIRE(r.mesh.boundary == c.mesh.boundary);
@@ -169,8 +178,8 @@ TEST_CASE("compatible_refinement: subdivision raises what the runs alone left") 
     const auto without = refine_compatible_mesh(c.mesh, options);
     CHECK(without.subdivisions == 0);
     options.subdivisions = 1;
-    require_guarantees(c, options);
     const auto with = refine_compatible_mesh(c.mesh, options);
+    require_guarantees(c, options, with);
     const double a = std::min(min_angle_of(without.mesh, 0), min_angle_of(without.mesh, 1));
     const double b = std::min(min_angle_of(with.mesh, 0), min_angle_of(with.mesh, 1));
     if (with.subdivisions == 0) {

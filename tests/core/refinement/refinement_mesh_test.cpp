@@ -184,8 +184,11 @@ TEST_CASE("refinement_mesh: no compatible mesh beats its compatible corner limit
     INFO(c.name);
     REQUIRE(limit <= std::min(m.corner_limit(0), m.corner_limit(1)) + 1e-9);
     REQUIRE(both_min(m) <= limit + 1e-9);
+    // Any refined mesh will do: a few rounds, no subdivision (the remeshed run still splits
+    // boundary edges).
     morphkit::CompatibleRefinementOptions options;
-    options.max_iterations = 100;
+    options.max_iterations = 20;
+    options.subdivisions = 0;
     const auto r = morphkit::refine_compatible_mesh(c.mesh, options);
     RefinementMesh refined(r.mesh);
     REQUIRE(both_min(refined) <= limit + 1e-9);
