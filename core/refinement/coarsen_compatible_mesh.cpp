@@ -12,6 +12,8 @@ namespace {
 
 // A contraction may first leave the changed triangles down to this fraction of the floors.
 constexpr double kSlack = 0.5;
+// A removal may change what removals within this many rings of the kept vertex can do.
+constexpr int kRings = 4;
 
 }  // namespace
 
@@ -19,12 +21,19 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
                                          double max_edge) {
   CoarseningResult result;
   const int inputs = mesh.num_vertices() - mesh.num_steiner();
+  // A vertex is tried again only once a removal has changed the mesh near it.
+  std::vector<char> pending(mesh.num_vertices(), 1);
+  // A flip never lowers the smaller minimum of the two meshes' angles around it, smoothing never
+  // lowers a mesh's own: with one floor for both (and no edge bound, which smoothing could
+  // break) improving around a removal keeps the floors.
+  const bool in_place = floor[0] == floor[1] && !(max_edge > 0.0);
   for (bool removed = true; removed;) {
     removed = false;
     // Newest first: a removal moves the last vertex into the freed slot, which this sweep has
     // already visited (the next sweep sees it again).
     for (int v = mesh.num_vertices() - 1; v >= inputs; --v) {
-      if (v >= mesh.num_vertices()) continue;
+      if (v >= mesh.num_vertices() || !pending[v]) continue;
+      pending[v] = 0;
       std::vector<std::pair<double, int>> by_length;
       for (const int u : mesh.neighbours(v)) {
         const double l = (mesh.position(0, v) - mesh.position(0, u)).norm() *
@@ -33,21 +42,40 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
       }
       std::sort(by_length.begin(), by_length.end());
       for (const auto& [length, u] : by_length) {
-        // The contraction may leave angles below the floor that flips and smoothing around it
-        // then lift: it is tried on a copy, kept when the whole copy is at its floors.
-        RefinementMesh trial = mesh;
-        const int w =
-            trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]}, max_edge);
-        if (w < 0) continue;
-        int flips = 0, moves = 0;
-        RefinementSmoother(trial).improve_around(w, &flips, &moves);
-        if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1])) continue;
-        if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
-        mesh = std::move(trial);
-        ++result.collapses;
+        const int last = mesh.num_vertices() - 1;
+        int w = -1, flips = 0, moves = 0;
+        if (in_place) w = mesh.try_collapse_keeping(v, u, floor, max_edge);
+        if (w >= 0) {
+          // The contraction alone keeps the floors (every other triangle is as it was), and
+          // with equal floors neither flips nor smoothing can take a mesh below its floor: no
+          // copy needed.
+          RefinementSmoother(mesh).improve_around(w, &flips, &moves);
+        } else {
+          // The contraction may leave angles below the floor that flips and smoothing around
+          // it then lift: it is tried on a copy, kept when the whole copy is at its floors.
+          RefinementMesh trial = mesh;
+          w = trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]}, max_edge);
+          if (w < 0) continue;
+          RefinementSmoother(trial).improve_around(w, &flips, &moves);
+          if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1])) continue;
+          if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
+          mesh = std::move(trial);
+        }
         result.flips += flips;
         result.moves += moves;
+        ++result.collapses;
         removed = true;
+        pending[v] = pending[last];  // the last vertex took slot v
+        pending.pop_back();
+        std::vector<int> near = mesh.neighbours(w);
+        near.push_back(w);
+        for (int ring = 0; ring < kRings; ++ring) {
+          std::sort(near.begin(), near.end());
+          near.erase(std::unique(near.begin(), near.end()), near.end());
+          for (const int x : std::vector<int>(near))
+            for (const int y : mesh.neighbours(x)) near.push_back(y);
+        }
+        for (const int x : near) pending[x] = 1;
         break;
       }
     }

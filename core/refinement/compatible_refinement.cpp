@@ -27,8 +27,11 @@ constexpr double kReachedSlack = 1e-3;
 constexpr int kPatience = 80;
 // Steps along a longest-edge propagation path before splitting where it stands.
 constexpr int kMaxPathSteps = 64;
-// Rounds between two attempts at remap().
+// Rounds between two global passes (smoothing, flips, remap(), polish()) ...
 constexpr int kRemapEvery = 20;
+// ... and at least one round per this many vertices between them: a pass costs O(n), so that
+// the cost per round stays bounded as the mesh grows (meshes below 1,000 vertices unchanged).
+constexpr int kVerticesPerRound = 50;
 constexpr int kPathSide = -1;
 // polish_angles() aims this far above a mesh's target (degrees), so that it does not stop just
 // short of it.
@@ -112,7 +115,7 @@ public:
     result_.flips += mesh_.flip_all();
     remap();
     polish();
-    int since_best = 0;
+    int since_best = 0, since_global = 0;
     born_.assign(mesh_.num_vertices(), -kTabu);
     for (;;) {
       const Score s = score();
@@ -151,7 +154,8 @@ public:
         if (v >= 0) smoother_.improve_around(v, &result_.flips, &result_.moves);
       }
       born_.resize(mesh_.num_vertices(), result_.iterations);
-      if (result_.iterations % kRemapEvery == 0) {
+      if (++since_global >= std::max(kRemapEvery, mesh_.num_vertices() / kVerticesPerRound)) {
+        since_global = 0;
         // Local improvement after each insertion leaves the rest of the mesh where it was: a
         // global pass lets the far vertices follow.
         result_.moves += smoother_.smooth_all(2);

@@ -80,8 +80,9 @@ struct CompatibleRefinementResult {
 /// fewer Steiner points). If the target is still missed, both runs start again from the better
 /// result subdivided (subdivide_compatible_mesh()), up to `subdivisions` times, and that result
 /// is kept while it is better and each mesh keeps its floor.
-/// Every 20 rounds every vertex is smoothed (two sweeps) and every edge flipped, and the mesh
-/// further below its target may also be re-placed whole by the mean
+/// Every 20 rounds (every n / 50 rounds on a mesh of n > 1,000 vertices, so that these O(n)
+/// passes cost a bounded amount per round) every vertex is smoothed (two sweeps) and every edge
+/// flipped, and the mesh further below its target may also be re-placed whole by the mean
 /// value coordinates of the other (thesis 3.3.2), kept only if valid and better. The free
 /// vertices of a mesh below its target also move all at once (RefinementSmoother::polish_interior())
 /// at the start, every 20 rounds once the rounds stall, and, when the target is missed, on the
