@@ -4,10 +4,13 @@
 /// Valid compatible meshes for the refinement property tests: compatible_triangulation() of seeded
 /// random polygon pairs (tests/support/test_polygons.h) and of the corpus pairs.
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/refinement/refinement_mesh.h"
+#include "core/triangulation/check_compatible_mesh.h"
 #include "core/triangulation/compatible_triangulation.h"
 #include "core/triangulation/check_helpers.h"
 #include "core/triangulation/mesh_quality.h"
@@ -40,6 +43,32 @@ inline std::vector<MeshCase> corpus_meshes() {
     out.push_back({"corpus " + c.name, compatible_triangulation(c.source, c.target)});
   }
   return out;
+}
+
+/// 40 random meshes and the corpus meshes, the cases of the RefinementMesh operation tests.
+inline std::vector<MeshCase> random_and_corpus_meshes() {
+  std::vector<MeshCase> all = random_meshes(40);
+  for (MeshCase& c : corpus_meshes()) all.push_back(std::move(c));
+  return all;
+}
+
+/// The smaller of the two meshes' smallest angles, degrees.
+inline double both_min(const RefinementMesh& m) { return std::min(m.min_angle(0), m.min_angle(1)); }
+
+/// Requires check_compatible_mesh() of m to pass (naming the case and the problem if not).
+inline void require_valid(const RefinementMesh& m, const std::string& name) {
+  const auto validity = check_compatible_mesh(m.mesh());
+  INFO(name << ": " << validity.problem);
+  REQUIRE(validity.ok);
+}
+
+/// Six edge midpoints (boundary edges too), so that there are Steiner points to move, boundary
+/// points to slide and valences that can be off.
+inline void add_midpoints(RefinementMesh& m) {
+  for (int step = 0; step < 6; ++step) {
+    const auto tri = m.triangle((5 * step) % m.num_triangles());
+    m.split_edge(tri[0], tri[1]);
+  }
 }
 
 /// Smallest angle of one mesh side (0 source, 1 target) in degrees, through mesh_quality.h.

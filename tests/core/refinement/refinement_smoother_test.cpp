@@ -13,33 +13,16 @@
 
 namespace {
 
-using morphkit::check_compatible_mesh;
 using morphkit::CompatibleMesh;
 using morphkit::RefinementMesh;
 using morphkit::RefinementSmoother;
 using morphkit::test::MeshCase;
 
-double both_min(const RefinementMesh& m) { return std::min(m.min_angle(0), m.min_angle(1)); }
+using morphkit::test::add_midpoints;
+using morphkit::test::both_min;
+using morphkit::test::require_valid;
 
-void require_valid(const RefinementMesh& m, const std::string& name) {
-  const auto validity = check_compatible_mesh(m.mesh());
-  INFO(name << ": " << validity.problem);
-  REQUIRE(validity.ok);
-}
-
-// Six edge midpoints (boundary edges too), so that there are boundary Steiner points to slide.
-void add_midpoints(RefinementMesh& m) {
-  for (int step = 0; step < 6; ++step) {
-    const auto tri = m.triangle((5 * step) % m.num_triangles());
-    m.split_edge(tri[0], tri[1]);
-  }
-}
-
-std::vector<MeshCase> cases() {
-  std::vector<MeshCase> all = morphkit::test::random_meshes(40);
-  for (MeshCase& c : morphkit::test::corpus_meshes()) all.push_back(std::move(c));
-  return all;
-}
+std::vector<MeshCase> cases() { return morphkit::test::random_and_corpus_meshes(); }
 
 TEST_CASE(
     "refinement_smoother: smoothing alone stays valid, moves no boundary vertex and never "
