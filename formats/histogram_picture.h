@@ -8,10 +8,10 @@ namespace morphkit {
 
 /// How to draw a histogram.
 struct HistogramPictureOptions {
-  int width = 640;          ///< picture width in pixels (200..8192). Default 640.
-  int height = 400;         ///< picture height in pixels (150..8192). Default 400.
-  std::string title;        ///< one line above the bars ("" = none)
-  std::string x_label;      ///< below the axis, e.g. "edge deformation E"
+  int width = 640;      ///< picture width in pixels (200..8192). Default 640.
+  int height = 400;     ///< picture height in pixels (150..8192). Default 400.
+  std::string title;    ///< one line above the bars ("" = none)
+  std::string x_label;  ///< below the axis, e.g. "edge deformation E"
 };
 
 /// Writes a PNG bar chart of `d.counts` (bin i spans [i w, (i + 1) w), w = d.bin_width), as

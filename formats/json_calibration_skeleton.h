@@ -15,8 +15,8 @@
 namespace morphkit {
 
 struct CalibrationSkeleton {
-  Joints2 joints = Joints2::Zero();  ///< the 20 joints in the silhouette's pixel frame (y down)
-  bool has_posture = false;          ///< whether `posture` was given
+  Joints2 joints = Joints2::Zero();     ///< the 20 joints in the silhouette's pixel frame (y down)
+  bool has_posture = false;             ///< whether `posture` was given
   Skeleton posture = Skeleton::Zero();  ///< the calibration posture, metres, Kinect camera space
   int image_width = 0, image_height = 0;  ///< the silhouette's size in pixels; 0: unknown
 };

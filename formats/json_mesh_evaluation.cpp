@@ -36,8 +36,12 @@ void add_side(std::vector<std::pair<std::string, double>>& m, const std::string&
 
 void add_distribution(std::vector<std::pair<std::string, double>>& m, const std::string& name,
                       const Distribution& d) {
-  for (const auto& [key, value] : {std::pair{"mean", d.mean}, {"min", d.min}, {"max", d.max},
-                                   {"p50", d.p50}, {"p90", d.p90}, {"p99", d.p99}})
+  for (const auto& [key, value] : {std::pair{"mean", d.mean},
+                                   {"min", d.min},
+                                   {"max", d.max},
+                                   {"p50", d.p50},
+                                   {"p90", d.p90},
+                                   {"p99", d.p99}})
     m.emplace_back(name + "." + key, value);
 }
 

@@ -17,8 +17,8 @@ struct RotationPictureOptions {
 /// every triangle filled by its rotation angle at that frame (thesis Fig. 4.5): counter-clockwise
 /// red, clockwise blue, light grey for none (colormap()'s diverging scale), full colour at the
 /// largest |angle| of the whole morph (given in the caption, degrees); triangles inverted in that
-/// frame are black. Frames without rotations are drawn grey. Atomic. @throws InvalidInput for no frames, bad option values or
-/// mismatched counts. @throws OutputError if it cannot be written.
+/// frame are black. Frames without rotations are drawn grey. Atomic. @throws InvalidInput for no
+/// frames, bad option values or mismatched counts. @throws OutputError if it cannot be written.
 void write_rotation_picture(const std::string& path, const MorphFrames& morph,
                             const RotationPictureOptions& options = {});
 

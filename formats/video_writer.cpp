@@ -76,7 +76,8 @@ void write_with_ffmpeg(const std::string& path, const std::vector<RgbaImage>& fr
       quoted("pad=ceil(iw/2)*2:ceil(ih/2)*2") + " " + codec + " " + quoted(temp.string());
   // ffmpeg may exit before reading every frame (e.g. without the encoder): the writes must then
   // fail (EPIPE) and be reported, not kill the process with SIGPIPE.
-  struct sigaction ignore_pipe {}, previous {};
+  struct sigaction ignore_pipe {
+  }, previous{};
   ignore_pipe.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore_pipe, &previous);
   FILE* pipe = ::popen(command.c_str(), "w");

@@ -7,8 +7,7 @@
 
 namespace morphkit {
 
-JointCamera frame_posture(const Skeleton& posture, int width, int height, double pad,
-                          double fill) {
+JointCamera frame_posture(const Skeleton& posture, int width, int height, double pad, double fill) {
   if (width < 1 || height < 1) throw InvalidInput("frame_posture: picture size must be positive");
   if (!(pad >= 0) || !(fill > 0 && fill <= 1)) {
     throw InvalidInput("frame_posture: pad must be >= 0 and fill in (0, 1]");

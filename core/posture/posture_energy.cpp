@@ -23,9 +23,9 @@ void check(const JointEnergy& e, const PostureEnergyWeights& w) {
 double posture_energy(const JointEnergy& e, const PostureEnergyWeights& w,
                       const Eigen::RowVector3d& y) {
   check(e, w);
-  double energy = w.spatial / e.spatial_variance * (y - e.spatial_mean).squaredNorm() +
-                  w.reliability * e.reliability * e.reliability / e.observation_variance *
-                      y.squaredNorm();
+  double energy =
+      w.spatial / e.spatial_variance * (y - e.spatial_mean).squaredNorm() +
+      w.reliability * e.reliability * e.reliability / e.observation_variance * y.squaredNorm();
   if (e.has_temporal)
     energy += w.temporal / e.temporal_variance * (y - e.temporal_offset).squaredNorm();
   return energy;

@@ -10,10 +10,10 @@ namespace morphkit {
 
 struct ProceduralMotionOptions {
   std::string kind = "walk";  ///< "walk" (toward the camera), "wave" (right hand), "turn" (a walk
-                              ///< in a circle, facing away half of the time), "calibrate" (standing,
-                              ///< arms and legs held away from the body: a calibration pose),
-                              ///< "reach" (calibrate, but the right hand moves in front of the
-                              ///< belly and back every 4 s: self-occlusion, thesis ch. 6),
+                              ///< in a circle, facing away half of the time), "calibrate"
+                              ///< (standing, arms and legs held away from the body: a calibration
+                              ///< pose), "reach" (calibrate, but the right hand moves in front of
+                              ///< the belly and back every 4 s: self-occlusion, thesis ch. 6),
                               ///< "hide" (the left hand behind the back), "cross" (both forearms
                               ///< across the belly, the right one nearer the camera)
   double seconds = 10;        ///< duration

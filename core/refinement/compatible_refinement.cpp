@@ -84,8 +84,8 @@ public:
     result_.compatible_corner_limit = mesh_.compatible_corner_limit();
     for (int side = 0; side < 2; ++side) {
       result_.corner_limit[side] = mesh_.corner_limit(side);
-      result_.target_angle[side] = std::min(
-          {o.min_angle_deg, result_.corner_limit[side], result_.compatible_corner_limit});
+      result_.target_angle[side] =
+          std::min({o.min_angle_deg, result_.corner_limit[side], result_.compatible_corner_limit});
     }
     for (int side = 0; side < 2; ++side) {
       // Each mesh keeps at least its own input minimum (or its target, if that is lower), which
@@ -241,8 +241,10 @@ private:
   // The mesh further below its target copies the other's shapes when that helps (a global move
   // that local smoothing cannot make), then everything is smoothed and flipped again.
   void remap() {
-    const int worse = mesh_.min_angle(0) / result_.target_angle[0] <
-                              mesh_.min_angle(1) / result_.target_angle[1] ? 0 : 1;
+    const int worse =
+        mesh_.min_angle(0) / result_.target_angle[0] < mesh_.min_angle(1) / result_.target_angle[1]
+            ? 0
+            : 1;
     if (!smoother_.remap_interior(1 - worse)) return;
     ++result_.remaps;
     result_.moves += smoother_.smooth_all(2);
@@ -315,8 +317,8 @@ private:
     // So does removing a Steiner vertex of it that crowds its neighbours (a cap's apex, a point
     // squeezed against an edge).
     for (int k = 0; k < 3; ++k) {
-      for (const auto& [v, u] : {std::pair{tri[k], tri[(k + 1) % 3]},
-                                 std::pair{tri[(k + 1) % 3], tri[k]}}) {
+      for (const auto& [v, u] :
+           {std::pair{tri[k], tri[(k + 1) % 3]}, std::pair{tri[(k + 1) % 3], tri[k]}}) {
         if (v >= static_cast<int>(born_.size()) || result_.iterations - born_[v] < kTabu) continue;
         const int last = mesh_.num_vertices() - 1;
         const int w = mesh_.try_collapse(v, u);

@@ -43,26 +43,26 @@ struct CompatibleRefinementOptions {
 
 /// What refine_compatible_mesh() returns.
 struct CompatibleRefinementResult {
-  CompatibleMesh mesh;        ///< the refined mesh (valid, see the guarantees below)
-  std::string stop_reason;    ///< "target met", "no operation improves", "iteration limit",
-                              ///< or "Steiner limit"
-  double target_angle[2]{};   ///< per mesh (source, target): min(min_angle_deg, corner limit,
-                              ///< compatible corner limit), degrees
-  double corner_limit[2]{};   ///< per mesh: smallest boundary corner angle, degrees
+  CompatibleMesh mesh;       ///< the refined mesh (valid, see the guarantees below)
+  std::string stop_reason;   ///< "target met", "no operation improves", "iteration limit",
+                             ///< or "Steiner limit"
+  double target_angle[2]{};  ///< per mesh (source, target): min(min_angle_deg, corner limit,
+                             ///< compatible corner limit), degrees
+  double corner_limit[2]{};  ///< per mesh: smallest boundary corner angle, degrees
   double compatible_corner_limit = 0.0;  ///< of the pair, degrees (RefinementMesh)
-  bool target_met = false;    ///< both meshes reach their target angle (and max_edge holds)
-  bool remeshed = false;      ///< the result comes from the run that started with remeshing
-  int subdivisions = 0;       ///< times the result's run started from a subdivided best mesh
-  int flips = 0;              ///< edge flips applied
-  int splits = 0;             ///< edge midpoints inserted (interior and boundary)
-  int boundary_splits = 0;    ///< of which on boundary edges
-  int insertions = 0;         ///< interior points inserted in a triangle (centroids)
-  int collapses = 0;          ///< Steiner vertices removed by edge contraction during the rounds
-  int coarsened = 0;          ///< Steiner vertices removed by the final coarsening
-  int remaps = 0;             ///< whole-mesh re-placements by mean value coordinates kept
-  int polishes = 0;           ///< joint moves of all free vertices (polish_angles()) kept
-  int moves = 0;              ///< accepted smoothing moves (a vertex in one or both meshes)
-  int iterations = 0;         ///< refinement rounds run
+  bool target_met = false;  ///< both meshes reach their target angle (and max_edge holds)
+  bool remeshed = false;    ///< the result comes from the run that started with remeshing
+  int subdivisions = 0;     ///< times the result's run started from a subdivided best mesh
+  int flips = 0;            ///< edge flips applied
+  int splits = 0;           ///< edge midpoints inserted (interior and boundary)
+  int boundary_splits = 0;  ///< of which on boundary edges
+  int insertions = 0;       ///< interior points inserted in a triangle (centroids)
+  int collapses = 0;        ///< Steiner vertices removed by edge contraction during the rounds
+  int coarsened = 0;        ///< Steiner vertices removed by the final coarsening
+  int remaps = 0;           ///< whole-mesh re-placements by mean value coordinates kept
+  int polishes = 0;         ///< joint moves of all free vertices (polish_angles()) kept
+  int moves = 0;            ///< accepted smoothing moves (a vertex in one or both meshes)
+  int iterations = 0;       ///< refinement rounds run
   // (The counts are those of the run that gave the result.)
 };
 
@@ -84,14 +84,14 @@ struct CompatibleRefinementResult {
 /// passes cost a bounded amount per round) every vertex is smoothed (two sweeps) and every edge
 /// flipped, and the mesh further below its target may also be re-placed whole by the mean
 /// value coordinates of the other (thesis 3.3.2), kept only if valid and better. The free
-/// vertices of a mesh below its target also move all at once (RefinementSmoother::polish_interior())
-/// at the start, every 20 rounds once the rounds stall, and, when the target is missed, on the
-/// best mesh at the end, alternating with flips and smoothing while that still raises it.
-/// Splits for max_edge come first and do not count as rounds without a better mesh.
-/// Guarantees: the result passes check_compatible_mesh(); its smallest angle over both meshes is
-/// at least the input's, and each mesh's is at least min(its input minimum, its target); the
-/// vertices of the input keep their indices (input boundary vertices never move, the others may);
-/// the run is deterministic.
+/// vertices of a mesh below its target also move all at once
+/// (RefinementSmoother::polish_interior()) at the start, every 20 rounds once the rounds stall,
+/// and, when the target is missed, on the best mesh at the end, alternating with flips and
+/// smoothing while that still raises it. Splits for max_edge come first and do not count as rounds
+/// without a better mesh. Guarantees: the result passes check_compatible_mesh(); its smallest angle
+/// over both meshes is at least the input's, and each mesh's is at least min(its input minimum, its
+/// target); the vertices of the input keep their indices (input boundary vertices never move, the
+/// others may); the run is deterministic.
 /// @throws InvalidInput if `mesh` fails check_compatible_mesh() or an option is out of range
 ///   (min_angle_deg outside (0, 60), negative max_steiner, max_edge, max_iterations or
 ///   subdivisions).

@@ -22,11 +22,11 @@ struct CompatibleRemeshOptions {
 /// What remesh_compatible() did.
 struct CompatibleRemeshResult {
   std::array<double, 2> edge_length{};  ///< the target lengths at the boundary
-  int splits = 0;           ///< edge midpoints inserted
-  int boundary_splits = 0;  ///< of which on boundary edges
-  int collapses = 0;        ///< Steiner edges contracted
-  int flips = 0;            ///< valence flips
-  int moves = 0;            ///< relaxation moves (a vertex in one mesh)
+  int splits = 0;                       ///< edge midpoints inserted
+  int boundary_splits = 0;              ///< of which on boundary edges
+  int collapses = 0;                    ///< Steiner edges contracted
+  int flips = 0;                        ///< valence flips
+  int moves = 0;                        ///< relaxation moves (a vertex in one mesh)
 };
 
 /// Isotropic remeshing of a compatible pair (Botsch-Kobbelt 2004, with one connectivity for both
@@ -39,10 +39,10 @@ struct CompatibleRemeshResult {
 /// flips edges toward the ideal valences (6 inside; at a boundary vertex its corner, averaged
 /// over both meshes, over 60 degrees) where the quadrilateral is convex in both meshes, and
 /// relaxes every free vertex of each mesh on its own toward well-shaped triangles (a lower
-/// squared mean-ratio measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) of its triangles). The two meshes share only
-/// their connectivity, so this gives one that both can carry with better-shaped triangles;
-/// the angle-guarded local operations of refine_compatible_mesh() then polish it. Where the
-/// boundary correspondence forces a region to be long and thin in one mesh and round in the
+/// squared mean-ratio measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) of its triangles). The two
+/// meshes share only their connectivity, so this gives one that both can carry with better-shaped
+/// triangles; the angle-guarded local operations of refine_compatible_mesh() then polish it. Where
+/// the boundary correspondence forces a region to be long and thin in one mesh and round in the
 /// other, no connectivity makes both well shaped (the map between them is far from conformal).
 /// Every operation keeps both meshes valid (RefinementMesh); angles may drop on the way.
 CompatibleRemeshResult remesh_compatible(RefinementMesh& mesh,

@@ -30,8 +30,8 @@ Rgba8 colormap(ColorScale scale, double s) {
   if (scale == ColorScale::sequential) return viridis(s);
   if (scale == ColorScale::categorical) {
     static constexpr std::uint8_t kTableau[10][3] = {
-        {78, 121, 167}, {242, 142, 43}, {225, 87, 89},  {118, 183, 178}, {89, 161, 79},
-        {237, 201, 72}, {176, 122, 161}, {255, 157, 167}, {156, 117, 95}, {186, 176, 172}};
+        {78, 121, 167}, {242, 142, 43},  {225, 87, 89},   {118, 183, 178}, {89, 161, 79},
+        {237, 201, 72}, {176, 122, 161}, {255, 157, 167}, {156, 117, 95},  {186, 176, 172}};
     const long i = std::lround(std::max(0.0, s)) % 10;
     return {kTableau[i][0], kTableau[i][1], kTableau[i][2], 255};
   }

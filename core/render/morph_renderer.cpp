@@ -196,11 +196,11 @@ void MorphRenderer::render(const Points2& frame, double t, const Eigen::VectorXd
       float a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
       if (use_src) {
         sample_bilinear(*src, static_cast<float>(ms[0] + ms[1] * X + ms[2] * Y),
-                 static_cast<float>(ms[3] + ms[4] * X + ms[5] * Y), a);
+                        static_cast<float>(ms[3] + ms[4] * X + ms[5] * Y), a);
       }
       if (use_tgt) {
         sample_bilinear(*tgt, static_cast<float>(mt[0] + mt[1] * X + mt[2] * Y),
-                 static_cast<float>(mt[3] + mt[4] * X + mt[5] * Y), b);
+                        static_cast<float>(mt[3] + mt[4] * X + mt[5] * Y), b);
       }
       if (!use_tgt)
         std::copy(a, a + 4, rgba);

@@ -28,8 +28,8 @@ PremultipliedTexture premultiplied_texture(const RgbaImage& image, const std::st
 
 /// Bilinear sample of `tex` at (u, v) in pixels, pixel centres at integers, clamped to the image;
 /// `out` gets premultiplied RGBA in 0..255.
-inline __attribute__((always_inline)) void sample_bilinear(const PremultipliedTexture& tex,
-                                                           float u, float v, float out[4]) {
+inline __attribute__((always_inline)) void sample_bilinear(const PremultipliedTexture& tex, float u,
+                                                           float v, float out[4]) {
   u = std::min(std::max(u, 0.0f), tex.max_u), v = std::min(std::max(v, 0.0f), tex.max_v);
   const int x0 = std::min(static_cast<int>(u), tex.last_x);
   const int y0 = std::min(static_cast<int>(v), tex.last_y);

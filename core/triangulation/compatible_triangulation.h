@@ -30,10 +30,10 @@ struct CompatibleTriangulationStats {
   int common_diagonal_splits = 0;  ///< splits by a diagonal valid in both polygons (thesis eq. 3.1)
   int link_path_splits = 0;        ///< splits by a link path (thesis 3.2, eq. 3.2)
   int leaves = 0;                  ///< final sub-polygon pairs with one convex member
-  int optimal_leaves = 0;          ///< final pairs solved without Steiner points by the dynamic programme
-  int overlay_leaves = 0;          ///< final pairs no split could reduce, solved by the overlay fallback
-  int link_path_steiner = 0;       ///< Steiner points on link paths
-  int interior_steiner = 0;        ///< Steiner points inside leaves, placed by mean value coordinates
+  int optimal_leaves = 0;  ///< final pairs solved without Steiner points by the dynamic programme
+  int overlay_leaves = 0;  ///< final pairs no split could reduce, solved by the overlay fallback
+  int link_path_steiner = 0;  ///< Steiner points on link paths
+  int interior_steiner = 0;   ///< Steiner points inside leaves, placed by mean value coordinates
   /// Splits rolled back because a sub-polygon pair below them failed, with all they added (the
   /// counts above are those of the splits and leaves kept).
   int abandoned_splits = 0;
@@ -41,8 +41,8 @@ struct CompatibleTriangulationStats {
 
 /// Compatible triangulation of two simple polygons with corresponding vertices (thesis ch. 3,
 /// Algorithm 3.1): recursive split by the common valid diagonal maximising the smallest created
-/// angle (eq. 3.1), link paths when none exists (eq. 3.2), constrained Delaunay triangulation of the
-/// non-convex member of each final pair mapped onto the convex member with Floater's mean value
+/// angle (eq. 3.1), link paths when none exists (eq. 3.2), constrained Delaunay triangulation of
+/// the non-convex member of each final pair mapped onto the convex member with Floater's mean value
 /// coordinates (eqs. 3.3-3.6).
 /// @param[in] P  #N by 2 source polygon, simple, either orientation (see validate_polygon()).
 /// @param[in] Q  #N by 2 target polygon; row i corresponds to row i of P; same orientation as P.

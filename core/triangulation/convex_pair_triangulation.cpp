@@ -63,7 +63,9 @@ PairTriangulation triangulate_convex_pair(const std::vector<Vec2>& free,
 
   std::vector<Vec2> pos_free = free, pos_convex = convex;
   const StraightSides convex_sides(convex), free_sides(free);
-  auto bad_in_convex = [&](int i, int j) { return i < n && j < n && convex_sides.share_side(i, j); };
+  auto bad_in_convex = [&](int i, int j) {
+    return i < n && j < n && convex_sides.share_side(i, j);
+  };
   auto bad_in_free = [&](int i, int j) { return i < n && j < n && free_sides.share_side(i, j); };
 
   // Remove every interior edge that joins two vertices of one straight side; each step removes
@@ -111,7 +113,8 @@ PairTriangulation triangulate_convex_pair(const std::vector<Vec2>& free,
   for (const auto& t : tris) {
     if (!(orient2(pos_free[t[0]], pos_free[t[1]], pos_free[t[2]]) > 0) ||
         !(orient2(pos_convex[t[0]], pos_convex[t[1]], pos_convex[t[2]]) > 0))
-      throw SolverError("compatible triangulation: degenerate triangle in a final sub-polygon pair");
+      throw SolverError(
+          "compatible triangulation: degenerate triangle in a final sub-polygon pair");
   }
   PairTriangulation out;
   out.triangles = std::move(tris);

@@ -60,9 +60,9 @@ Correspondence automatic_correspondence(const Points2& P, const Points2& Q, int 
 /// (t_i - t_j)^2, where t is the boundary's turning angle over +-2% of its length, divided by pi
 /// (1 at the tip of a thin protrusion, -1 at the bottom of a thin notch).
 struct FeatureCorrespondenceOptions {
-  int samples = 0;              ///< dense samples per boundary; 0 is 8 n within [512, 1024]
-  double tangent_weight = 0.5;  ///< >= 0
-  double turning_weight = 1.0;  ///< >= 0
+  int samples = 0;                ///< dense samples per boundary; 0 is 8 n within [512, 1024]
+  double tangent_weight = 0.5;    ///< >= 0
+  double turning_weight = 1.0;    ///< >= 0
   double stretch_penalty = 0.01;  ///< added per step that advances one boundary twice as fast
 };
 

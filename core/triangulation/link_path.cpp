@@ -27,7 +27,8 @@ void for_each_bit(const CandidateBits& b, F&& f) {
 // at each bend), but no more than its shortest link as a fraction of its length, since the chord
 // of the other polygon is cut in the same proportions (eq. 3.2) and a short piece there makes
 // slivers as surely as a small angle does.
-double path_quality(const std::vector<Vec2>& poly, int from, int to, const std::vector<Vec2>& bends) {
+double path_quality(const std::vector<Vec2>& poly, int from, int to,
+                    const std::vector<Vec2>& bends) {
   double m = std::min(split_angle(poly, from, bends.front() - poly[from]),
                       split_angle(poly, to, bends.back() - poly[to]));
   double total = 0.0, shortest = std::numeric_limits<double>::infinity();
@@ -47,7 +48,8 @@ double path_quality(const std::vector<Vec2>& poly, int from, int to, const std::
 bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double d1 = orient2(a, b, c), d2 = orient2(a, b, d);
   const double d3 = orient2(c, d, a), d4 = orient2(c, d, b);
-  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0);
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) &&
+         ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0);
 }
 
 bool polyline_is_simple(const std::vector<Vec2>& pts) {

@@ -8,8 +8,9 @@
 
 namespace morphkit {
 
-void map_interior_vertices(const std::vector<std::array<int, 3>>& tris, const std::vector<Vec2>& from,
-                           const std::vector<bool>& is_interior, std::vector<Vec2>& to) {
+void map_interior_vertices(const std::vector<std::array<int, 3>>& tris,
+                           const std::vector<Vec2>& from, const std::vector<bool>& is_interior,
+                           std::vector<Vec2>& to) {
   const int n = static_cast<int>(from.size());
   std::vector<int> unknown(n, -1);
   int count = 0;

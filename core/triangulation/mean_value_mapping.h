@@ -18,7 +18,8 @@ namespace morphkit {
 /// @param[in,out] to        positions in the second domain; boundary entries are read, interior
 ///                          entries are written
 /// @throws SolverError if the linear system cannot be factorised.
-void map_interior_vertices(const std::vector<std::array<int, 3>>& tris, const std::vector<Vec2>& from,
-                           const std::vector<bool>& is_interior, std::vector<Vec2>& to);
+void map_interior_vertices(const std::vector<std::array<int, 3>>& tris,
+                           const std::vector<Vec2>& from, const std::vector<bool>& is_interior,
+                           std::vector<Vec2>& to);
 
 }  // namespace morphkit

@@ -28,7 +28,8 @@ double corner(const Vec2& a, const Vec2& b, const Vec2& c) {
 // Nearest-rank percentile of sorted values.
 double percentile(const std::vector<double>& sorted, double p) {
   if (sorted.empty()) return 0.0;
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(sorted.size())));
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(sorted.size())));
   return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
 }
 
@@ -88,7 +89,8 @@ double adjacent_area_ratio_p95(const Points2& V, const Triangles& F) {
 
 MeshEvaluation evaluate_mesh(const CompatibleMesh& mesh, const MeshEvaluationOptions& options) {
   if (options.histogram_bins < 1) throw InvalidInput("evaluate_mesh: histogram_bins must be >= 1");
-  if (!(options.histogram_max > 0.0)) throw InvalidInput("evaluate_mesh: histogram_max must be > 0");
+  if (!(options.histogram_max > 0.0))
+    throw InvalidInput("evaluate_mesh: histogram_max must be > 0");
   const MeshQuality q = mesh_quality(mesh);  // checks counts and indices
   for (const int v : mesh.boundary) {
     if (v < 0 || v >= mesh.source.rows())
@@ -121,8 +123,9 @@ MeshEvaluation evaluate_mesh(const CompatibleMesh& mesh, const MeshEvaluationOpt
       const double lu = (at(mesh.source, a) - at(mesh.source, b)).norm();
       const double lv = (at(mesh.target, a) - at(mesh.target, b)).norm();
       e_f += std::abs(lu - lv) / lu;  // eq. 3.7; lu > 0 was checked by mesh_quality()
-      changes.push_back(std::abs(corner(at(mesh.target, a), at(mesh.target, b), at(mesh.target, c)) -
-                                 corner(at(mesh.source, a), at(mesh.source, b), at(mesh.source, c))));
+      changes.push_back(
+          std::abs(corner(at(mesh.target, a), at(mesh.target, b), at(mesh.target, c)) -
+                   corner(at(mesh.source, a), at(mesh.source, b), at(mesh.source, c))));
     }
     e.edge_deformation.push_back(e_f / 3.0);  // eq. 3.8
     if (total_s != 0.0 && total_t != 0.0 && area(mesh.source, f) != 0.0)

@@ -47,8 +47,8 @@ struct MeshEvaluation {
 
 /// Options of evaluate_mesh().
 struct MeshEvaluationOptions {
-  int histogram_bins = 20;      ///< bins of each histogram (>= 1). Default 20.
-  double histogram_max = 1.0;   ///< E histogram range [0, max] (> 0). Default 1.
+  int histogram_bins = 20;     ///< bins of each histogram (>= 1). Default 20.
+  double histogram_max = 1.0;  ///< E histogram range [0, max] (> 0). Default 1.
 };
 
 /// Evaluates a valid compatible mesh (check_compatible_mesh()).

@@ -57,7 +57,7 @@ SteinerFreeTable::SteinerFreeTable(const std::vector<Vec2>& p, const std::vector
         if (left <= value || right <= value) continue;
         if (orient2(p[i], p[k], p[j]) <= 0 || orient2(q[i], q[k], q[j]) <= 0) continue;
         const double v = std::min({left, right, triangle_min_angle(p[i], p[k], p[j]),
-                                 triangle_min_angle(q[i], q[k], q[j])});
+                                   triangle_min_angle(q[i], q[k], q[j])});
         if (v > value) {
           value = v;
           arg = k;

@@ -17,8 +17,8 @@ class SteinerFreeTable {
 public:
   /// @param[in] p, q    #n counter-clockwise polygons, vertex i corresponds to vertex i
   /// @param[in] vp, vq  their visibility structures
-  SteinerFreeTable(const std::vector<Vec2>& p, const std::vector<Vec2>& q, const PolygonVisibility& vp,
-                   const PolygonVisibility& vq);
+  SteinerFreeTable(const std::vector<Vec2>& p, const std::vector<Vec2>& q,
+                   const PolygonVisibility& vp, const PolygonVisibility& vq);
   /// The same from sight lines already known: seen_p[i] lists the vertices that vertex i of p sees
   /// (PolygonVisibility::visible_vertices), seen_q likewise.
   SteinerFreeTable(const std::vector<Vec2>& p, const std::vector<Vec2>& q,

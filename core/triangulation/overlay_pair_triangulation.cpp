@@ -70,7 +70,8 @@ Vec2 map_point(const Vec2& g, const std::vector<Vec2>& domain, const std::vector
 
 }  // namespace
 
-PairTriangulation overlay_pair_triangulation(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+PairTriangulation overlay_pair_triangulation(const std::vector<Vec2>& p,
+                                             const std::vector<Vec2>& q) {
   const int n = static_cast<int>(p.size());
   const auto tp = triangulate(p), tq = triangulate(q);
   const std::vector<Diagonal> dp = diagonals(tp, n), dq = diagonals(tq, n);
@@ -109,7 +110,8 @@ PairTriangulation overlay_pair_triangulation(const std::vector<Vec2>& p, const s
     const double den = cross2(b - a, d - c);
     const double s = cross2(c - a, d - c) / den;
     const double r = cross2(c - a, b - a) / den;
-    const bool p_first = std::array<int, 2>{dp[x.i].a, dp[x.i].b} == std::array<int, 2>{x.key[0], x.key[1]};
+    const bool p_first =
+        std::array<int, 2>{dp[x.i].a, dp[x.i].b} == std::array<int, 2>{x.key[0], x.key[1]};
     const int id = static_cast<int>(in_domain.size());
     in_domain.push_back(p_first ? Vec2(a + s * (b - a)) : Vec2(c + r * (d - c)));
     in_p.push_back((1 - s) * p[dp[x.i].a] + s * p[dp[x.i].b]);
@@ -130,8 +132,10 @@ PairTriangulation overlay_pair_triangulation(const std::vector<Vec2>& p, const s
     line_of[{std::min(prev, b), std::max(prev, b)}] = line;
   };
   for (int i = 0; i < n; ++i) add_chain(i, (i + 1) % n, {}, i);
-  for (size_t i = 0; i < dp.size(); ++i) add_chain(dp[i].a, dp[i].b, on_p[i], n + 2 * static_cast<int>(i));
-  for (size_t j = 0; j < dq.size(); ++j) add_chain(dq[j].a, dq[j].b, on_q[j], n + 2 * static_cast<int>(j) + 1);
+  for (size_t i = 0; i < dp.size(); ++i)
+    add_chain(dp[i].a, dp[i].b, on_p[i], n + 2 * static_cast<int>(i));
+  for (size_t j = 0; j < dq.size(); ++j)
+    add_chain(dq[j].a, dq[j].b, on_q[j], n + 2 * static_cast<int>(j) + 1);
   // A chord that is a diagonal of both triangulations has no crossings and keeps one label.
   const int count = static_cast<int>(in_domain.size());
   std::vector<std::vector<int>> around(count);
@@ -188,8 +192,10 @@ PairTriangulation overlay_pair_triangulation(const std::vector<Vec2>& p, const s
     }
   }
   for (const auto& t : out.triangles)
-    if (!(orient2(in_p[t[0]], in_p[t[1]], in_p[t[2]]) > 0) || !(orient2(in_q[t[0]], in_q[t[1]], in_q[t[2]]) > 0))
-      throw SolverError("compatible triangulation: the overlay fallback produced a degenerate triangle");
+    if (!(orient2(in_p[t[0]], in_p[t[1]], in_p[t[2]]) > 0) ||
+        !(orient2(in_q[t[0]], in_q[t[1]], in_q[t[2]]) > 0))
+      throw SolverError(
+          "compatible triangulation: the overlay fallback produced a degenerate triangle");
   out.steiner_first.assign(in_p.begin() + n, in_p.end());
   out.steiner_second.assign(in_q.begin() + n, in_q.end());
   return out;

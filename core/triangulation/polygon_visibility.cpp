@@ -67,7 +67,8 @@ PolygonVisibility::PolygonVisibility(std::vector<Vec2> polygon) : pts_(std::move
     add_candidate((a + b + 4.0 * c) / 6.0, t, -1);
     for (int k = 0; k < 3; ++k) {
       const int u = neighbour_[t][k];
-      if (u > t) add_candidate(0.5 * (pts_[tris_[t][(k + 1) % 3]] + pts_[tris_[t][(k + 2) % 3]]), t, u);
+      if (u > t)
+        add_candidate(0.5 * (pts_[tris_[t][(k + 1) % 3]] + pts_[tris_[t][(k + 2) % 3]]), t, u);
     }
   }
 }

@@ -36,7 +36,8 @@ public:
 
 private:
   template <class Visit>
-  void walk(const Vec2& source, int tri, int entry_edge, Vec2 right, Vec2 left, Visit&& visit) const;
+  void walk(const Vec2& source, int tri, int entry_edge, Vec2 right, Vec2 left,
+            Visit&& visit) const;
   template <class Visit>
   void walk_from_vertex(int v, Visit&& visit) const;
   template <class Visit>
@@ -47,8 +48,8 @@ private:
   std::vector<std::array<int, 3>> neighbour_;  // across edge k (opposite vertex k), -1 on boundary
   std::vector<std::vector<int>> vertex_tris_;  // triangles incident to each vertex
   std::vector<Vec2> candidates_;
-  std::vector<std::array<int, 2>> candidate_tris_;    // triangle(s) holding each candidate (-1 none)
-  std::vector<std::vector<int>> tri_candidates_;       // candidates inside or on each triangle
+  std::vector<std::array<int, 2>> candidate_tris_;  // triangle(s) holding each candidate (-1 none)
+  std::vector<std::vector<int>> tri_candidates_;    // candidates inside or on each triangle
 };
 
 }  // namespace morphkit

@@ -19,8 +19,8 @@ DecodedImage decoded(const cv::Mat& picture) {
 
 TEST_CASE("bgr png: an OpenCV BGR picture decodes to the same colours as RGB", "[formats][png]") {
   cv::Mat picture(2, 3, CV_8UC3, cv::Scalar(255, 255, 255));
-  picture.at<cv::Vec3b>(0, 0) = {255, 0, 0};    // blue
-  picture.at<cv::Vec3b>(0, 2) = {0, 0, 255};    // red
+  picture.at<cv::Vec3b>(0, 0) = {255, 0, 0};  // blue
+  picture.at<cv::Vec3b>(0, 2) = {0, 0, 255};  // red
   picture.at<cv::Vec3b>(1, 1) = {10, 20, 30};
   const DecodedImage image = decoded(picture);
   REQUIRE((image.width == 3 && image.height == 2 && image.channels == 3));

@@ -48,10 +48,10 @@ std::string error_of(const std::string& file) {
 
 }  // namespace
 
-TEST_CASE("bmp decoder: 24 bits, rows bottom-up or top-down, padded to 4 bytes",
-          "[formats][bmp]") {
+TEST_CASE("bmp decoder: 24 bits, rows bottom-up or top-down, padded to 4 bytes", "[formats][bmp]") {
   // 2 x 2, bottom-up: the first stored row is the bottom one; B, G, R byte order.
-  const std::string rows = bytes({0, 0, 255, 0, 255, 0, 0, 0}) + bytes({255, 0, 0, 255, 255, 255, 0, 0});
+  const std::string rows =
+      bytes({0, 0, 255, 0, 255, 0, 0, 0}) + bytes({255, 0, 0, 255, 255, 255, 0, 0});
   const DecodedImage b = decode_bmp(bmp(2, 2, 24, rows), "a.bmp", ImageMode::kNative);
   REQUIRE((b.width == 2 && b.height == 2 && b.channels == 3));
   CHECK(b.pixels == Pixels{0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 0});
@@ -70,8 +70,8 @@ TEST_CASE("bmp decoder: 1, 4 and 8 bits a pixel through the colour table", "[for
   CHECK(native(bmp(3, 1, 4, bytes({0x21, 0x00, 0, 0}), table, 0, 3)) ==
         Pixels{0, 255, 0, 0, 0, 255, 255, 0, 0});
   // 1 bit, 10 pixels: 10110000 01000000; colours used 0 means all 2.
-  const DecodedImage bits =
-      decode_bmp(bmp(10, 1, 1, bytes({0xB0, 0x40, 0, 0}), table.substr(0, 8)), "b", ImageMode::kGrey);
+  const DecodedImage bits = decode_bmp(bmp(10, 1, 1, bytes({0xB0, 0x40, 0, 0}), table.substr(0, 8)),
+                                       "b", ImageMode::kGrey);
   REQUIRE((bits.channels == 1 && bits.width == 10));
   const std::uint8_t r = rgb_to_grey(255, 0, 0), u = rgb_to_grey(0, 0, 255);
   CHECK(bits.pixels == Pixels{u, r, u, u, r, r, r, r, r, u});
@@ -91,9 +91,8 @@ TEST_CASE("bmp decoder: 32 bits, BI_RGB without alpha and BI_BITFIELDS with 8-bi
   CHECK(rgb.pixels == Pixels{30, 20, 10, 70, 60, 50});
   // A 56-byte header with the masks R, G, B, A in it: RGBA.
   const std::string masks = le(0x00FF0000, 4) + le(0x0000FF00, 4) + le(0x000000FF, 4);
-  const DecodedImage rgba =
-      decode_bmp(bmp(2, 1, 32, pixels, "", 3, 0, 56, masks + le(0xFF000000, 4)), "a",
-                 ImageMode::kNative);
+  const DecodedImage rgba = decode_bmp(
+      bmp(2, 1, 32, pixels, "", 3, 0, 56, masks + le(0xFF000000, 4)), "a", ImageMode::kNative);
   CHECK(rgba.channels == 4);
   CHECK(rgba.pixels == Pixels{30, 20, 10, 40, 70, 60, 50, 80});
   // Masks right after a 40-byte header, red and blue swapped; no alpha mask.

@@ -74,8 +74,7 @@ TEST_CASE("format_number: random doubles read back exactly in at most 17 digits"
   CHECK(checked > 19000);
 }
 
-TEST_CASE("format_number: the C locale's decimal separator does not change the text",
-          "[formats]") {
+TEST_CASE("format_number: the C locale's decimal separator does not change the text", "[formats]") {
   const std::string before = format_number(-1234.5678);
   const char* comma = nullptr;
   for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8"}) {

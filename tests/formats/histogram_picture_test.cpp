@@ -116,13 +116,13 @@ TEST_CASE("histogram_picture: bad sizes and histograms are refused, nothing is w
           "[formats][picture]") {
   test::ScratchDir dir;
   Distribution d = five_bins();
-  for (const auto& [w, h] : {std::pair{199, 400}, std::pair{8193, 400}, std::pair{640, 149},
-                             std::pair{640, 8193}}) {
+  for (const auto& [w, h] :
+       {std::pair{199, 400}, std::pair{8193, 400}, std::pair{640, 149}, std::pair{640, 8193}}) {
     HistogramPictureOptions o;
     o.width = w, o.height = h;
-    CHECK_THROWS_WITH(write_histogram_picture(dir.path("x.png"), d, o),
-                      "histogram picture: size " + std::to_string(w) + "x" + std::to_string(h) +
-                          " out of range");
+    CHECK_THROWS_WITH(
+        write_histogram_picture(dir.path("x.png"), d, o),
+        "histogram picture: size " + std::to_string(w) + "x" + std::to_string(h) + " out of range");
   }
   d.counts.clear();
   CHECK_THROWS_WITH(write_histogram_picture(dir.path("x.png"), d),

@@ -68,7 +68,8 @@ TEST_CASE("image decoder: empty files and other formats are FormatErrors naming 
   CHECK_THAT(error_of("P"), Contains("not a PNG, JPEG, GIF, BMP or PNM file"));
   CHECK_THAT(error_of("\xFF\xD8"), Contains("not a PNG, JPEG, GIF, BMP or PNM file"));
   // What the chosen decoder refuses keeps the name.
-  CHECK_THAT(error_of("P5\n4 4\n255\nab"), Contains("pic.img: cannot decode image (PNM: truncated"));
+  CHECK_THAT(error_of("P5\n4 4\n255\nab"),
+             Contains("pic.img: cannot decode image (PNM: truncated"));
   CHECK_THAT(error_of("BM" + std::string(40, '\0')), Contains("pic.img: cannot decode image (BMP"));
   CHECK_THAT(error_of("GIF89a"), Contains("pic.img: "));
   const std::string png = test::make_png(3, 2, 8, PNG_COLOR_TYPE_GRAY, bytes({0, 1, 2, 3, 4, 5}));

@@ -137,8 +137,8 @@ inline std::vector<int> png_row_filters(const std::string& png, std::size_t row_
 
 /// The channels of pixel (x, y) of a decoded image.
 inline std::vector<int> pixel(const DecodedImage& image, int x, int y) {
-  const std::size_t at = static_cast<std::size_t>(image.channels) *
-                         (static_cast<std::size_t>(y) * image.width + x);
+  const std::size_t at =
+      static_cast<std::size_t>(image.channels) * (static_cast<std::size_t>(y) * image.width + x);
   return std::vector<int>(image.pixels.begin() + static_cast<long>(at),
                           image.pixels.begin() + static_cast<long>(at) + image.channels);
 }
@@ -154,7 +154,8 @@ template <class Test>
 int count_pixels(const DecodedImage& image, int x0, int y0, int x1, int y1, Test test) {
   int n = 0;
   for (int y = std::max(0, y0); y <= std::min(image.height - 1, y1); ++y) {
-    for (int x = std::max(0, x0); x <= std::min(image.width - 1, x1); ++x) n += test(pixel(image, x, y));
+    for (int x = std::max(0, x0); x <= std::min(image.width - 1, x1); ++x)
+      n += test(pixel(image, x, y));
   }
   return n;
 }

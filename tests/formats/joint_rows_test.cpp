@@ -41,7 +41,8 @@ std::string error_of(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("joint rows: a header, comments, blank lines and mixed separators", "[formats][posture]") {
+TEST_CASE("joint rows: a header, comments, blank lines and mixed separators",
+          "[formats][posture]") {
   test::ScratchDir dir;
   const SkeletonSequence s = read_text(dir,
                                        "time Base_x Base_y Base_z Base_c Top_x Top_y Top_z Top_c\n"

@@ -21,7 +21,8 @@ std::string gradient() {
   std::string rgb;
   for (int y = 0; y < 32; ++y) {
     for (int x = 0; x < 48; ++x) {
-      rgb += static_cast<char>(x * 5), rgb += static_cast<char>(y * 7), rgb += static_cast<char>(90);
+      rgb += static_cast<char>(x * 5), rgb += static_cast<char>(y * 7),
+          rgb += static_cast<char>(90);
     }
   }
   return rgb;
@@ -96,8 +97,8 @@ TEST_CASE("jpeg decoder: CMYK files use OpenCV's conversion k - (255 - c) k / 25
 
 TEST_CASE("jpeg decoder: a file cut in its pixel data decodes what it can", "[formats][jpeg]") {
   const std::string jpeg = make_jpeg(48, 32, 3, gradient());
-  const DecodedImage image = decode_jpeg(jpeg.substr(0, jpeg.size() * 2 / 3), "cut.jpg",
-                                         ImageMode::kNative);
+  const DecodedImage image =
+      decode_jpeg(jpeg.substr(0, jpeg.size() * 2 / 3), "cut.jpg", ImageMode::kNative);
   CHECK((image.width == 48 && image.height == 32 && image.channels == 3));
   CHECK(image.pixels.size() == 48u * 32u * 3u);
 }

@@ -117,8 +117,9 @@ TEST_CASE("calibration skeleton json: the reader names the JSON path of the prob
   CHECK_THAT(message(bad), Contains("cal.json: posture.Spine[2]: expected a number"));
   bad = good;
   bad["type"] = "compatible_mesh";
-  CHECK_THAT(message(bad),
-             Contains("cal.json: type: expected \"calibration_skeleton\", got \"compatible_mesh\""));
+  CHECK_THAT(
+      message(bad),
+      Contains("cal.json: type: expected \"calibration_skeleton\", got \"compatible_mesh\""));
   bad = good;
   bad["version"] = 2;
   CHECK_THAT(message(bad), Contains("cal.json: version: unsupported version 2"));

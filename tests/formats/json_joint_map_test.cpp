@@ -13,8 +13,10 @@ namespace {
 
 // A map naming joint j "bvh_<j>", with an optional scale.
 nlohmann::json full_map() {
-  nlohmann::json map = {{"type", "joint_map"}, {"version", 1}, {"joints", nlohmann::json::object()}};
-  for (int j = 0; j < kJointCount; ++j) map["joints"][std::string(kJointNames[j])] = "bvh_" + std::to_string(j);
+  nlohmann::json map = {
+      {"type", "joint_map"}, {"version", 1}, {"joints", nlohmann::json::object()}};
+  for (int j = 0; j < kJointCount; ++j)
+    map["joints"][std::string(kJointNames[j])] = "bvh_" + std::to_string(j);
   return map;
 }
 

@@ -65,7 +65,8 @@ TEST_CASE("kinect joint map json: \"from\" is optional, and so is every joint",
   CHECK(map.joints.empty());
   // A key written with escapes is read; its place is then unknown (line 1, column 1).
   const KinectJointMap escaped = read_text(
-      dir, "{\"type\": \"kinect_joint_map\", \"version\": 1,\n \"joints\": {\"Hea\\u0064\": \"X\"}}");
+      dir,
+      "{\"type\": \"kinect_joint_map\", \"version\": 1,\n \"joints\": {\"Hea\\u0064\": \"X\"}}");
   REQUIRE(escaped.joints.size() == 1);
   CHECK(escaped.joints[0].kinect == 3);
   CHECK(escaped.joints[0].line == 1);
@@ -84,7 +85,8 @@ TEST_CASE("kinect joint map json: wrong types, type, version and size are Format
           "[formats][posture]") {
   CHECK_THAT(error_of(replaced(kMap, "\"Nose\"", "7")),
              Contains("map.json: joints.Head: expected a string"));
-  CHECK_THAT(error_of(replaced(kMap, "\"azure\"", "2")), Contains("map.json: from: expected a string"));
+  CHECK_THAT(error_of(replaced(kMap, "\"azure\"", "2")),
+             Contains("map.json: from: expected a string"));
   CHECK_THAT(error_of(replaced(kMap, "\"kinect_joint_map\"", "\"joint_map\"")),
              Contains("map.json: type: expected \"kinect_joint_map\""));
   CHECK_THAT(error_of(replaced(kMap, "\"version\": 1", "\"version\": 3")),

@@ -62,19 +62,48 @@ TEST_CASE("json_mesh_evaluation: the metrics, their order and the two-mesh short
   const auto metrics = mesh_evaluation_metrics(hand_made());
   std::vector<std::string> keys;
   for (const auto& m : metrics) keys.push_back(m.first);
-  const std::vector<std::string> expected = {
-      "vertices", "steiner_points", "boundary_steiner_points", "triangles", "min_angle",
-      "pct_le_10", "pct_le_15", "pct_le_20", "source.min_angle", "source.mean_angle",
-      "source.pct_le_10", "source.pct_le_15", "source.pct_le_20", "source.corner_limit",
-      "source.degenerate_triangles", "source.adjacent_area_ratio_p95",
-      "target.min_angle", "target.mean_angle", "target.pct_le_10", "target.pct_le_15",
-      "target.pct_le_20", "target.corner_limit", "target.degenerate_triangles",
-      "target.adjacent_area_ratio_p95", "edge_deformation.mean", "edge_deformation.min",
-      "edge_deformation.max", "edge_deformation.p50", "edge_deformation.p90",
-      "edge_deformation.p99", "area_ratio.mean", "area_ratio.min", "area_ratio.max",
-      "area_ratio.p50", "area_ratio.p90", "area_ratio.p99", "angle_change.mean",
-      "angle_change.min", "angle_change.max", "angle_change.p50", "angle_change.p90",
-      "angle_change.p99"};
+  const std::vector<std::string> expected = {"vertices",
+                                             "steiner_points",
+                                             "boundary_steiner_points",
+                                             "triangles",
+                                             "min_angle",
+                                             "pct_le_10",
+                                             "pct_le_15",
+                                             "pct_le_20",
+                                             "source.min_angle",
+                                             "source.mean_angle",
+                                             "source.pct_le_10",
+                                             "source.pct_le_15",
+                                             "source.pct_le_20",
+                                             "source.corner_limit",
+                                             "source.degenerate_triangles",
+                                             "source.adjacent_area_ratio_p95",
+                                             "target.min_angle",
+                                             "target.mean_angle",
+                                             "target.pct_le_10",
+                                             "target.pct_le_15",
+                                             "target.pct_le_20",
+                                             "target.corner_limit",
+                                             "target.degenerate_triangles",
+                                             "target.adjacent_area_ratio_p95",
+                                             "edge_deformation.mean",
+                                             "edge_deformation.min",
+                                             "edge_deformation.max",
+                                             "edge_deformation.p50",
+                                             "edge_deformation.p90",
+                                             "edge_deformation.p99",
+                                             "area_ratio.mean",
+                                             "area_ratio.min",
+                                             "area_ratio.max",
+                                             "area_ratio.p50",
+                                             "area_ratio.p90",
+                                             "area_ratio.p99",
+                                             "angle_change.mean",
+                                             "angle_change.min",
+                                             "angle_change.max",
+                                             "angle_change.p50",
+                                             "angle_change.p90",
+                                             "angle_change.p99"};
   CHECK(keys == expected);
   const auto value = [&](const std::string& key) {
     for (const auto& m : metrics)
@@ -111,7 +140,8 @@ TEST_CASE("json_mesh_evaluation: the JSON nests the metrics by their dots, with 
     CHECK(j.at(nlohmann::ordered_json::json_pointer(pointer)).get<double>() == v);
   }
   CHECK(j["edge_deformation"]["histogram"]["bin_width"] == 0.05);
-  CHECK(j["edge_deformation"]["histogram"]["counts"] == nlohmann::ordered_json::array({1, 2, 0, 4}));
+  CHECK(j["edge_deformation"]["histogram"]["counts"] ==
+        nlohmann::ordered_json::array({1, 2, 0, 4}));
   CHECK(j["angle_change"]["histogram"]["counts"] == nlohmann::ordered_json::array());
   CHECK_FALSE(j.contains("modulus_bound"));
   CHECK_FALSE(j["edge_deformation"].contains("per_triangle"));

@@ -49,12 +49,12 @@ TEST_CASE("line chart picture: a PNG of the requested size, bad series refused",
   CHECK_THROWS_WITH(write_line_chart_picture(path, {{"nan", {1, NAN}}}),
                     "line chart: series 'nan' not finite");
   CHECK_THROWS_AS(write_line_chart_picture(path, {{"inf", {INFINITY}}}), InvalidInput);
-  for (const auto& [w, h] : {std::pair{199, 300}, std::pair{8193, 300}, std::pair{500, 149},
-                             std::pair{500, 8193}}) {
+  for (const auto& [w, h] :
+       {std::pair{199, 300}, std::pair{8193, 300}, std::pair{500, 149}, std::pair{500, 8193}}) {
     o.width = w, o.height = h;
-    CHECK_THROWS_WITH(write_line_chart_picture(path, {{"a", {1}}}, o),
-                      "line chart: size " + std::to_string(w) + "x" + std::to_string(h) +
-                          " out of range");
+    CHECK_THROWS_WITH(
+        write_line_chart_picture(path, {{"a", {1}}}, o),
+        "line chart: size " + std::to_string(w) + "x" + std::to_string(h) + " out of range");
   }
   CHECK(scratch.entries() == std::vector<std::string>{"chart.png"});
   CHECK_THROWS_AS(write_line_chart_picture(scratch.path("none/c.png"), {{"a", {1}}}), OutputError);

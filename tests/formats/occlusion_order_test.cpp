@@ -44,12 +44,14 @@ std::vector<std::uint8_t> coverage(const CompatibleMesh& posed, const Points2& V
   std::vector<std::uint8_t> alpha(kSize * kSize, 0);
   if (rows.empty()) return alpha;
   Triangles F(static_cast<Eigen::Index>(rows.size()), 3);
-  for (std::size_t k = 0; k < rows.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = posed.triangles.row(rows[k]);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    F.row(static_cast<Eigen::Index>(k)) = posed.triangles.row(rows[k]);
   RenderOptions o;
   o.width = o.height = kSize;
   o.view = {-0.5, -0.5, kSize - 0.5, kSize - 0.5};
   const RgbaImage image = MorphRenderer(F, posed.source, posed.target, {}, o).render(V, t);
-  for (int i = 0; i < kSize * kSize; ++i) alpha[i] = image.pixels[4 * static_cast<std::size_t>(i) + 3];
+  for (int i = 0; i < kSize * kSize; ++i)
+    alpha[i] = image.pixels[4 * static_cast<std::size_t>(i) + 3];
   return alpha;
 }
 
@@ -84,15 +86,12 @@ OrderCheck check_order(const CompatibleMesh& posed, bool use_depth, int a, int b
     // Coverage of parts a and b, and of every other part that may be drawn over the front part
     // (at least as near as its farthest triangle; parts behind it cannot hide it), each drawn
     // alone with the renderer's own 4 x 4 samples: alpha 255 = every sample covered, 0 = none.
-    const std::vector<std::uint8_t> full_a = coverage(posed, V, t, [&](int p, double) {
-      return p == a;
-    });
-    const std::vector<std::uint8_t> full_b = coverage(posed, V, t, [&](int p, double) {
-      return p == b;
-    });
-    const std::vector<std::uint8_t> over = coverage(posed, V, t, [&](int p, double depth) {
-      return p != a && p != b && depth >= front_far;
-    });
+    const std::vector<std::uint8_t> full_a =
+        coverage(posed, V, t, [&](int p, double) { return p == a; });
+    const std::vector<std::uint8_t> full_b =
+        coverage(posed, V, t, [&](int p, double) { return p == b; });
+    const std::vector<std::uint8_t> over = coverage(
+        posed, V, t, [&](int p, double depth) { return p != a && p != b && depth >= front_far; });
     int here = 0;
     for (int i = 0; i < kSize * kSize; ++i) {
       if (full_a[i] != 255 || full_b[i] != 255 || over[i] != 0) continue;
@@ -122,8 +121,7 @@ TEST_CASE("occlusion order: the nearer body part is visible in every frame of th
   const Points2 human =
       trace_silhouette(GreyImage{kSize, kSize, mask.pixels}, SilhouetteOptions{}, "calibration");
   const Points2 airplane =
-      read_silhouette(std::string(MORPHKIT_TESTDATA_DIR) + "/silhouettes/airplane.png", {})
-          .polygon;
+      read_silhouette(std::string(MORPHKIT_TESTDATA_DIR) + "/silhouettes/airplane.png", {}).polygon;
   const Correspondence c = automatic_correspondence(human, airplane, 96);
   CompatibleRefinementOptions refine;
   // Edges of at most 12 pixels (2.7 times faster than 8, with the same overlaps and results).
@@ -145,7 +143,8 @@ TEST_CASE("occlusion order: the nearer body part is visible in every frame of th
     posed.source = d.vertices;
     posed.layers.depth = d.depth;
     posed.layers.part = d.part;
-    for (int p = 0; p < kBodyPartCount; ++p) posed.layers.part_names.emplace_back(body_part_name(p));
+    for (int p = 0; p < kBodyPartCount; ++p)
+      posed.layers.part_names.emplace_back(body_part_name(p));
     INFO("inverted triangles after deformation: " << d.inverted);
     REQUIRE(d.inverted == 0);
     const MeshValidity valid = check_compatible_mesh(posed);

@@ -32,7 +32,6 @@ Skeleton t_pose(const Eigen::Vector3d& forward, const Eigen::Vector3d& shift) {
   return s;
 }
 
-
 // The distance between every pair of joints.
 Eigen::MatrixXd distances(const Skeleton& s) {
   Eigen::MatrixXd d(kJointCount, kJointCount);
@@ -72,7 +71,6 @@ TEST_CASE("place_mocap_clip: placement turns the subject to face the camera at t
   CHECK_THROWS_AS(place_mocap_clip(raw, 0.1, Eigen::Vector3d::UnitY(), o), InvalidInput);
 }
 
-
 TEST_CASE("place_mocap_clip: any facing direction ends up facing the camera, rigidly",
           "[formats][posture]") {
   std::mt19937 rng(8);
@@ -91,8 +89,8 @@ TEST_CASE("place_mocap_clip: any facing direction ends up facing the camera, rig
       CHECK(p(0, 0) == Approx(0).margin(1e-9));
       CHECK(p(0, 2) == Approx(3.5));
       CHECK(p.col(1).minCoeff() == Approx(-0.8));
-      CHECK(p(4, 0) == Approx(-0.18));  // the left shoulder at -x
-      CHECK(p(4, 2) == Approx(3.5));    // shoulders parallel to the image plane
+      CHECK(p(4, 0) == Approx(-0.18));       // the left shoulder at -x
+      CHECK(p(4, 2) == Approx(3.5));         // shoulders parallel to the image plane
       CHECK(p(15, 2) == Approx(3.5 - 0.1));  // the toes 10 cm nearer the camera
       CHECK((distances(p) - distances(raw)).cwiseAbs().maxCoeff() < 1e-9);
     }
@@ -145,10 +143,12 @@ TEST_CASE("place_mocap_clip: bad clips, rates and directions are InvalidInput",
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   MocapPlacement o;
   CHECK_THROWS_WITH(place_mocap_clip({}, 0.1, z, o), "a mocap clip needs at least one frame");
-  CHECK_THROWS_WITH(place_mocap_clip({base}, -0.1, z, o), "a mocap clip needs a positive frame time");
+  CHECK_THROWS_WITH(place_mocap_clip({base}, -0.1, z, o),
+                    "a mocap clip needs a positive frame time");
   CHECK_THROWS_AS(place_mocap_clip({base}, INFINITY, z, o), InvalidInput);
   o.rate = 0;
-  CHECK_THROWS_WITH(place_mocap_clip({base}, 0.1, z, o), "a mocap clip needs a positive output rate");
+  CHECK_THROWS_WITH(place_mocap_clip({base}, 0.1, z, o),
+                    "a mocap clip needs a positive output rate");
   o.rate = INFINITY;
   CHECK_THROWS_AS(place_mocap_clip({base}, 0.1, z, o), InvalidInput);
   o.rate = 30;

@@ -56,8 +56,9 @@ TEST_CASE("png decoder: grey, RGB, RGBA and grey-alpha samples", "[formats][png]
   const DecodedImage la =
       decode_png(make_png(2, 1, 8, PNG_COLOR_TYPE_GRAY_ALPHA, ga), "ga", ImageMode::kNative);
   CHECK(la.pixels == std::vector<std::uint8_t>{10, 10, 10, 255, 200, 200, 200, 0});
-  CHECK(decode_png(make_png(2, 1, 8, PNG_COLOR_TYPE_GRAY_ALPHA, ga), "ga", ImageMode::kGrey)
-            .pixels == std::vector<std::uint8_t>{10, 200});
+  CHECK(
+      decode_png(make_png(2, 1, 8, PNG_COLOR_TYPE_GRAY_ALPHA, ga), "ga", ImageMode::kGrey).pixels ==
+      std::vector<std::uint8_t>{10, 200});
 }
 
 TEST_CASE("png decoder: 16-bit PNG samples are rounded to v / 257, or keep their high byte",
@@ -83,8 +84,9 @@ TEST_CASE("png decoder: palette PNG, with and without transparency, and 1, 2, 4-
                                       "p", ImageMode::kNative);
   CHECK(rgb.channels == 3);
   CHECK(rgb.pixels == std::vector<std::uint8_t>{255, 0, 0, 0, 0, 255, 255, 255, 255, 0, 0, 255});
-  const DecodedImage rgba = decode_png(
-      make_png(4, 1, 8, PNG_COLOR_TYPE_PALETTE, indices, palette, {255, 0}), "p", ImageMode::kNative);
+  const DecodedImage rgba =
+      decode_png(make_png(4, 1, 8, PNG_COLOR_TYPE_PALETTE, indices, palette, {255, 0}), "p",
+                 ImageMode::kNative);
   CHECK(rgba.channels == 4);
   CHECK(rgba.pixels ==
         std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 0, 255, 255, 255, 255, 0, 0, 255, 0});
@@ -107,8 +109,8 @@ TEST_CASE("png decoder: an RGB colour key (tRNS) becomes alpha 0, other colours 
   png_color_16 key{};
   key.red = 10, key.green = 20, key.blue = 30;
   const std::string rgb = bytes({10, 20, 30, 10, 20, 31});
-  const DecodedImage image = decode_png(make_png(2, 1, 8, PNG_COLOR_TYPE_RGB, rgb, {}, {}, &key),
-                                        "k", ImageMode::kNative);
+  const DecodedImage image =
+      decode_png(make_png(2, 1, 8, PNG_COLOR_TYPE_RGB, rgb, {}, {}, &key), "k", ImageMode::kNative);
   REQUIRE(image.channels == 4);
   CHECK(image.pixels == std::vector<std::uint8_t>{10, 20, 30, 0, 10, 20, 31, 255});
 }
@@ -152,8 +154,8 @@ TEST_CASE("png decoder: corrupt, truncated and oversized files are FormatErrors 
   };
   const auto chunk = [&](const std::string& type_and_data) {
     return be32(static_cast<unsigned>(type_and_data.size() - 4)) + type_and_data +
-           be32(static_cast<unsigned>(crc32(
-               0, reinterpret_cast<const Bytef*>(type_and_data.data()), type_and_data.size())));
+           be32(static_cast<unsigned>(crc32(0, reinterpret_cast<const Bytef*>(type_and_data.data()),
+                                            type_and_data.size())));
   };
   // The header and the start of the pixel data, which libpng reads up to before the check.
   const std::string huge = std::string("\x89PNG\r\n\x1a\n", 8) +

@@ -70,9 +70,10 @@ TEST_CASE("png encoder: random pixels round-trip exactly at every level and chan
   }
 }
 
-TEST_CASE("png encoder: 8-bit, not interlaced, no ancillary chunk; the colour type follows the "
-          "channels",
-          "[formats][png]") {
+TEST_CASE(
+    "png encoder: 8-bit, not interlaced, no ancillary chunk; the colour type follows the "
+    "channels",
+    "[formats][png]") {
   const std::vector<std::uint8_t> data(4 * 3 * 2, 100);
   for (const auto& [channels, colour_type] : {std::pair{1, 0}, std::pair{3, 2}, std::pair{4, 6}}) {
     const std::string png = encode_png_pixels(pixels_of(data, 3, 2, channels, 0), 6);

@@ -42,8 +42,7 @@ TEST_CASE("png image: RGBA round trip is exact at every compression level", "[pn
 
 TEST_CASE("png image: an RGBA PNG of libpng reads exactly and encodes back to the same pixels",
           "[png]") {
-  const std::string rgba =
-      test::bytes({1, 2, 3, 4, 250, 251, 252, 0, 9, 8, 7, 128, 0, 0, 0, 255});
+  const std::string rgba = test::bytes({1, 2, 3, 4, 250, 251, 252, 0, 9, 8, 7, 128, 0, 0, 0, 255});
   test::ScratchDir dir;
   test::write_file(dir.path("a.png"), test::make_png(2, 2, 8, PNG_COLOR_TYPE_RGBA, rgba));
   const RgbaImage texture = read_rgba_image(dir.path("a.png"));

@@ -15,7 +15,9 @@ namespace {
 
 using Pixels = std::vector<std::uint8_t>;
 
-Pixels native(const std::string& pnm) { return decode_pnm(pnm, "a.pnm", ImageMode::kNative).pixels; }
+Pixels native(const std::string& pnm) {
+  return decode_pnm(pnm, "a.pnm", ImageMode::kNative).pixels;
+}
 
 std::string error_of(const std::string& pnm) {
   return test::format_error_message([&] { decode_pnm(pnm, "pic.pnm", ImageMode::kNative); });
@@ -28,7 +30,8 @@ TEST_CASE("pnm decoder: ASCII PBM, PGM and PPM, comments anywhere in the header"
   CHECK(native("P2\n# c\n3 1\n4\n0 2 4\n") == Pixels{0, 127, 255});
   CHECK(native("P1\n3 1\n1 0 1") == Pixels{0, 255, 0});
   CHECK(native("P1\n# digits need no separator\n4 1\n0110") == Pixels{255, 0, 0, 255});
-  const DecodedImage ppm = decode_pnm("P3 2 1 # size\n255\n255 0 0  0 0 9\n", "a", ImageMode::kNative);
+  const DecodedImage ppm =
+      decode_pnm("P3 2 1 # size\n255\n255 0 0  0 0 9\n", "a", ImageMode::kNative);
   CHECK((ppm.width == 2 && ppm.height == 1 && ppm.channels == 3));
   CHECK(ppm.pixels == Pixels{255, 0, 0, 0, 0, 9});
 }
@@ -38,12 +41,11 @@ TEST_CASE("pnm decoder: binary PBM rows are padded to whole bytes", "[formats][p
   const DecodedImage image =
       decode_pnm("P4\n10 2\n" + bytes({0xAA, 0xC0, 0xFF, 0x00}), "b.pbm", ImageMode::kNative);
   REQUIRE((image.width == 10 && image.height == 2 && image.channels == 1));
-  CHECK(image.pixels == Pixels{0, 255, 0, 255, 0, 255, 0, 255, 0, 0,  //
-                               0, 0, 0, 0, 0, 0, 0, 0, 255, 255});
+  CHECK(image.pixels == Pixels{0, 255, 0, 255, 0, 255, 0, 255, 0,   0,  //
+                               0, 0,   0, 0,   0, 0,   0, 0,   255, 255});
 }
 
-TEST_CASE("pnm decoder: samples scale by v * 255 / maxval, two bytes above 255",
-          "[formats][pnm]") {
+TEST_CASE("pnm decoder: samples scale by v * 255 / maxval, two bytes above 255", "[formats][pnm]") {
   CHECK(native("P5\n2 1\n65535\n" + bytes({0xFF, 0xFF, 0x80, 0x00})) == Pixels{255, 127});
   CHECK(native("P5\n3 1\n1\n" + bytes({0, 1, 1})) == Pixels{0, 255, 255});
   CHECK(native("P6\n1 1\n1000\n" + bytes({0x03, 0xE8, 0x01, 0xF4, 0x00, 0x00})) ==
@@ -65,8 +67,8 @@ TEST_CASE("pnm decoder: random binary PGM and PPM decode exactly", "[formats][pn
     const int w = size(rng), h = size(rng), channels = round % 2 ? 3 : 1;
     std::string samples;
     for (int i = 0; i < w * h * channels; ++i) samples += static_cast<char>(sample(rng));
-    const std::string file = std::string(channels == 3 ? "P6" : "P5") + "\n" +
-                             std::to_string(w) + " " + std::to_string(h) + "\n255\n" + samples;
+    const std::string file = std::string(channels == 3 ? "P6" : "P5") + "\n" + std::to_string(w) +
+                             " " + std::to_string(h) + "\n255\n" + samples;
     const DecodedImage image = decode_pnm(file, "r.pnm", ImageMode::kNative);
     INFO("round " << round);
     CHECK((image.width == w && image.height == h && image.channels == channels));

@@ -45,8 +45,8 @@ TEST_CASE("read_compatible_mesh_file: write then read gives the mesh and its pro
 }
 
 TEST_CASE("read_compatible_mesh_file: refuses an invalid mesh naming the file") {
-  for (const char* bad : {"flipped_triangle", "not_a_disk", "index_out_of_range",
-                          "mismatched_counts", "malformed"}) {
+  for (const char* bad :
+       {"flipped_triangle", "not_a_disk", "index_out_of_range", "mismatched_counts", "malformed"}) {
     const std::string file = kData + bad + ".json";
     INFO(file);
     CHECK_THAT(test::format_error_message([&] { read_compatible_mesh_file(file); }),

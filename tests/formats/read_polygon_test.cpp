@@ -16,7 +16,8 @@ namespace {
 std::string rectangle_pgm(int width, int height, int x0, int y0, int x1, int y1, int level = 255) {
   std::string pixels(static_cast<std::size_t>(width) * height, '\0');
   for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) pixels[static_cast<std::size_t>(y) * width + x] = static_cast<char>(level);
+    for (int x = x0; x <= x1; ++x)
+      pixels[static_cast<std::size_t>(y) * width + x] = static_cast<char>(level);
   return "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n" + pixels;
 }
 
@@ -116,8 +117,9 @@ TEST_CASE("read_polygon: files over the size limits are refused before they are 
   const std::string png = sized("big.png", kMaxImageFileBytes + (std::uintmax_t{1} << 20));
   CHECK(test::format_error_message([&] { read_polygon(png); }) ==
         png + ": file of 257 MiB is over the limit of 256 MiB");
-  CHECK_THAT(test::format_error_message([&] { read_polygon(sized("big.JPEG", kMaxImageFileBytes + 1)); }),
-             Catch::EndsWith("over the limit of 256 MiB"));
+  CHECK_THAT(
+      test::format_error_message([&] { read_polygon(sized("big.JPEG", kMaxImageFileBytes + 1)); }),
+      Catch::EndsWith("over the limit of 256 MiB"));
   // At the limit a file is read (and then refused for what it holds).
   const std::string edge = sized("edge.json", kMaxPolygonJsonBytes);
   CHECK_THAT(test::format_error_message([&] { read_polygon(edge); }),

@@ -151,8 +151,7 @@ TEST_CASE("json readers: an endless input stops at the size limit", "[formats]")
              Contains("size limit of 1 MiB"));
 }
 
-TEST_CASE("skeleton csv: a line of a million columns is refused before it is held",
-          "[formats]") {
+TEST_CASE("skeleton csv: a line of a million columns is refused before it is held", "[formats]") {
   const std::string path = std::filesystem::temp_directory_path() / "morphkit_wide.csv";
   {
     std::ofstream out(path, std::ios::binary);

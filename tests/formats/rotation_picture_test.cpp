@@ -21,7 +21,8 @@ constexpr int kSize = 128;  // panel size: margin 8, the unit square drawn 112 p
 // test::still_triangle(frames), frame k rotating the triangle by rotation(k) radians.
 MorphFrames rotating_triangle(int frames, double (*rotation)(int)) {
   MorphFrames m = test::still_triangle(frames);
-  for (int k = 0; k < frames; ++k) m.frames[k].rotations = Eigen::VectorXd::Constant(1, rotation(k));
+  for (int k = 0; k < frames; ++k)
+    m.frames[k].rotations = Eigen::VectorXd::Constant(1, rotation(k));
   return m;
 }
 
@@ -59,9 +60,9 @@ TEST_CASE("write_rotation_picture: red counter-clockwise, blue clockwise, light 
   const MorphFrames m = rotating_triangle(5, minus_two_to_two);
   const DecodedImage three = drawn(m, 3);  // frames 0, 2, 4
   REQUIRE((three.width == 3 * kSize && three.height == kSize + kSize / 10));
-  CHECK(inside(three, 0) == Channels{38, 38, 255});   // -0.2, the largest |angle|: full blue
+  CHECK(inside(three, 0) == Channels{38, 38, 255});    // -0.2, the largest |angle|: full blue
   CHECK(inside(three, 1) == Channels{210, 210, 210});  // 0: colormap()'s neutral grey
-  CHECK(inside(three, 2) == Channels{255, 38, 38});   // +0.2: full red
+  CHECK(inside(three, 2) == Channels{255, 38, 38});    // +0.2: full red
   const DecodedImage five = drawn(m, 5);
   // +0.1: half strength, 210 + 45 / 2 and 210 - (210 - 38.25) / 2, rounded.
   CHECK(inside(five, 3) == Channels{233, 124, 124});
@@ -102,8 +103,8 @@ TEST_CASE("write_rotation_picture: y_down draws the shape upside down") {
 TEST_CASE("write_rotation_picture: bad options and mismatched frames are refused") {
   test::ScratchDir dir;
   const MorphFrames good = rotating_triangle(3, minus_two_to_two);
-  for (const auto& [panels, size] : {std::pair{1, 320}, std::pair{33, 320}, std::pair{5, 63},
-                                     std::pair{5, 4097}}) {
+  for (const auto& [panels, size] :
+       {std::pair{1, 320}, std::pair{33, 320}, std::pair{5, 63}, std::pair{5, 4097}}) {
     RotationPictureOptions o;
     o.panels = panels, o.panel_size = size;
     CHECK_THROWS_WITH(write_rotation_picture(dir.path("x.png"), good, o),

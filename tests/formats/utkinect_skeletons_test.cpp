@@ -28,7 +28,8 @@ UtkinectOptions increasing() {
 
 }  // namespace
 
-TEST_CASE("utkinect: frame numbers, times frame / rate, joints in SDK order", "[formats][posture]") {
+TEST_CASE("utkinect: frame numbers, times frame / rate, joints in SDK order",
+          "[formats][posture]") {
   ScratchDir dir;
   std::string line = "7";
   for (int j = 0; j < kJointCount; ++j) {
@@ -65,9 +66,9 @@ TEST_CASE("utkinect: increasing keeps the first of repeated frames, gaps keep th
   CHECK(all.skeletons[2](0, 0) == Approx(9.9));
   test::write_file(dir.path("back.txt"), "10" + j + "\n9" + j + "\n");
   CHECK(read_utkinect_skeletons(dir.path("back.txt")).frames == std::vector<long long>{10, 9});
-  CHECK_THAT(format_error_message(
-                 [&] { read_utkinect_skeletons(dir.path("back.txt"), increasing()); }),
-             Catch::Contains("back.txt: line 2: column 1: frame 9 is below the previous 10"));
+  CHECK_THAT(
+      format_error_message([&] { read_utkinect_skeletons(dir.path("back.txt"), increasing()); }),
+      Catch::Contains("back.txt: line 2: column 1: frame 9 is below the previous 10"));
 }
 
 TEST_CASE("utkinect: one-line errors name the line and column", "[formats][posture]") {
@@ -79,10 +80,12 @@ TEST_CASE("utkinect: one-line errors name the line and column", "[formats][postu
   };
   CHECK_THAT(error_of("10" + j + " \n11" + std::string(j).replace(1, 3, "nan") + "\n"),
              Catch::Contains("bad.txt: line 2: column 2: not a finite number: 'nan'"));
-  CHECK_THAT(error_of("10" + j + " 4\n"), Catch::Contains("bad.txt: line 1: expected 61 fields, got 62"));
+  CHECK_THAT(error_of("10" + j + " 4\n"),
+             Catch::Contains("bad.txt: line 1: expected 61 fields, got 62"));
   CHECK_THAT(error_of("10" + j.substr(0, j.size() - 2) + "\n"),
              Catch::Contains("line 1: expected 61 fields, got 60"));
-  CHECK_THAT(error_of("x" + j + "\n"), Catch::Contains("line 1: column 1: not a finite number: 'x'"));
+  CHECK_THAT(error_of("x" + j + "\n"),
+             Catch::Contains("line 1: column 1: not a finite number: 'x'"));
   CHECK_THAT(error_of(""), Catch::Contains("bad.txt: no skeleton lines"));
   CHECK_THAT(error_of("\n\n"), Catch::Contains("bad.txt: no skeleton lines"));
   CHECK_THAT(format_error_message([] { read_utkinect_skeletons("/nonexistent/j.txt"); }),

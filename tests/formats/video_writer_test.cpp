@@ -117,8 +117,9 @@ TEST_CASE("write_video: unknown containers and a missing ffmpeg are OutputErrors
     check_video_container(dir.path("m.xyz"));
   } catch (const OutputError& e) {
     CHECK(std::string(e.what()) ==
-          dir.path("m.xyz") + ": unknown video container '.xyz' (hint: use .gif, .mp4, .mkv, "
-                              ".mov, .avi or .webm)");
+          dir.path("m.xyz") +
+              ": unknown video container '.xyz' (hint: use .gif, .mp4, .mkv, "
+              ".mov, .avi or .webm)");
   }
   const PathSetting empty(dir.path("no-such-folder"));
   for (const char* name : {"m.mp4", "m.MKV", "m.mov", "m.avi", "m.webm"}) {
@@ -135,9 +136,10 @@ TEST_CASE("write_video: unknown containers and a missing ffmpeg are OutputErrors
   CHECK(test::read_file(dir.path("m.mp4")).empty());
 }
 
-TEST_CASE("write_video: ffmpeg gets the frames as raw RGB over the background, then the file "
-          "is renamed into place",
-          "[formats][video]") {
+TEST_CASE(
+    "write_video: ffmpeg gets the frames as raw RGB over the background, then the file "
+    "is renamed into place",
+    "[formats][video]") {
   test::ScratchDir dir;
   std::filesystem::create_directories(dir.path("bin"));
   std::filesystem::create_directories(dir.path("out"));
@@ -191,9 +193,10 @@ TEST_CASE("write_video: an ffmpeg that exits without reading is an OutputError, 
   test::ScratchDir dir;
   std::filesystem::create_directories(dir.path("bin"));
   fake_ffmpeg(dir.path("bin"), "exit 1");
-  const PathSetting path(dir.path("bin") + ":/usr/bin:/bin");  // ours first
+  const PathSetting path(dir.path("bin") + ":/usr/bin:/bin");                  // ours first
   const std::vector<RgbaImage> big(3, RgbaImage(1000, 1000, {1, 2, 3, 255}));  // 3 MB a frame
-  struct sigaction before {}, after {};
+  struct sigaction before {
+  }, after{};
   ::sigaction(SIGPIPE, nullptr, &before);
   CHECK_THROWS_AS(write_video(dir.path("m.mp4"), big, 25), OutputError);
   CHECK(names_in(dir.dir()) == std::vector<std::string>{"bin"});

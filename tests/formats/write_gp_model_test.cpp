@@ -32,8 +32,8 @@ TEST_CASE("write gp model: binary for a name ending in .mkgp, JSON for any other
     CHECK(written(m, path) == b);
   }
   // Case matters, and ".mkgp" alone is a hidden file's name, not an extension.
-  for (const char* path : {"m.json", "-", "m.MKGP", "m.mkgp.json", "dir.mkgp/m", ".mkgp", "mkgp",
-                           ""}) {
+  for (const char* path :
+       {"m.json", "-", "m.MKGP", "m.mkgp.json", "dir.mkgp/m", ".mkgp", "mkgp", ""}) {
     INFO(path);
     CHECK(written(m, path) == j);
   }

@@ -18,8 +18,8 @@
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/require_valid_mesh.h"
-#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/common/run_tool.h"
+#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/ct-refine/args.h"
 
 namespace morphkit::tools::ct_refine {
@@ -104,9 +104,9 @@ int run(Args& a) {
              std::to_string(r.boundary_splits) + " on the boundary), " +
              std::to_string(r.insertions) + " insertions, " + std::to_string(r.collapses) +
              " collapses, " + std::to_string(r.coarsened) + " removed by coarsening, " +
-             std::to_string(r.moves) + " moves, " + std::to_string(r.remaps) +
-             " remaps, " + std::to_string(r.polishes) + " polishes, " +
-             std::to_string(r.iterations) + " rounds, " + std::to_string(seconds.count()) + " s");
+             std::to_string(r.moves) + " moves, " + std::to_string(r.remaps) + " remaps, " +
+             std::to_string(r.polishes) + " polishes, " + std::to_string(r.iterations) +
+             " rounds, " + std::to_string(seconds.count()) + " s");
 
   // Everything is computed; stdout (the usual -o) goes last so that a failed file leaves it empty.
   if (!a.picture.empty()) {

@@ -166,7 +166,8 @@ inline double triangle_min_angle(const Points2& V, const Triangles& F, Eigen::In
 
 inline double mesh_min_angle(const Points2& V, const Triangles& F) {
   double smallest = 180;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) smallest = std::min(smallest, triangle_min_angle(V, F, f));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    smallest = std::min(smallest, triangle_min_angle(V, F, f));
   return smallest;
 }
 
@@ -197,7 +198,8 @@ inline GridMesh jittered_mesh(GridMesh m, int spacing, double fraction, double m
       m.V.row(v) = old + Eigen::RowVector2d(jitter(rng), jitter(rng));
       bool ok = true;
       for (int f : incident[v]) {
-        const Eigen::Vector2d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+        const Eigen::Vector2d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)),
+                              c = m.V.row(m.F(f, 2));
         const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
         ok = ok && area2 > 0 && triangle_min_angle(m.V, m.F, f) >= min_degrees;
       }

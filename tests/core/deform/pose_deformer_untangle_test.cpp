@@ -119,8 +119,8 @@ Joints2 abducted_joints(double angle) {
     const Eigen::RowVector2d dir(sign * std::sin(angle), std::cos(angle));
     for (const char* joint : {"Elbow", "Wrist", "Hand"}) {
       const int j = joint_index(std::string(joint) + s), p = kJointParent[j];
-      const double length = (test::calibration_joints().row(j) -
-                             test::calibration_joints().row(p)).norm();
+      const double length =
+          (test::calibration_joints().row(j) - test::calibration_joints().row(p)).norm();
       J.row(j) = J.row(p) + length * dir;
     }
   }
@@ -134,20 +134,24 @@ const std::vector<MeshCase>& meshes() {
     std::vector<MeshCase> m;
     m.push_back({"grid 3 px", test::grid_mesh(mask, 3)});
     m.push_back({"grid 6 px", test::grid_mesh(mask, 6)});
-    m.push_back({"grid 5 px jittered", test::jittered_mesh(test::grid_mesh(mask, 5), 5, 0.45, 6, 7)});
-    m.push_back({"grid 4 px jittered", test::jittered_mesh(test::grid_mesh(mask, 4), 4, 0.45, 5, 3)});
+    m.push_back(
+        {"grid 5 px jittered", test::jittered_mesh(test::grid_mesh(mask, 5), 5, 0.45, 6, 7)});
+    m.push_back(
+        {"grid 4 px jittered", test::jittered_mesh(test::grid_mesh(mask, 4), 4, 0.45, 5, 3)});
     m.push_back({"contour 2 px / 1", test::contour_mesh(mask, 2, 1)});
     m.push_back({"contour 2 px / 2", test::contour_mesh(mask, 2, 2)});
     m.push_back({"contour 3 px / 1", test::contour_mesh(mask, 3, 1)});
     const Joints2 low = abducted_joints(0.8);
     CapsuleFigure thick;
     thick.limb_radius = 8;
-    const SilhouetteMask low_mask = render_capsule_silhouette(low, test::kFrame, test::kFrame, thick);
+    const SilhouetteMask low_mask =
+        render_capsule_silhouette(low, test::kFrame, test::kFrame, thick);
     m.push_back({"0.8 rad, r 8: contour 2 px / 1", test::contour_mesh(low_mask, 2, 1), low});
     m.push_back({"0.8 rad, r 8: grid 4 px jittered",
                  test::jittered_mesh(test::grid_mesh(low_mask, 4), 4, 0.45, 5, 5), low});
     m.push_back({"0.8 rad, r 8: grid 3 px", test::grid_mesh(low_mask, 3), low});
-    m.push_back({"grid 6 px jittered", test::jittered_mesh(test::grid_mesh(mask, 6), 6, 0.45, 5, 11)});
+    m.push_back(
+        {"grid 6 px jittered", test::jittered_mesh(test::grid_mesh(mask, 6), 6, 0.45, 5, 11)});
     return m;
   }();
   return all;
@@ -170,8 +174,8 @@ void check_guarantees(const PoseDeformer& deformer, const test::GridMesh& mesh,
     REQUIRE(j == deformer.rigid_bone()[v]);
     const int p = kJointParent[j];
     const Eigen::RowVector2d a = rest.row(p), b = rest.row(j), a2 = posed.row(p), b2 = posed.row(j);
-    const double angle = std::atan2((b - a).x() * (b2 - a2).y() - (b - a).y() * (b2 - a2).x(),
-                                    (b - a).dot(b2 - a2));
+    const double angle =
+        std::atan2((b - a).x() * (b2 - a2).y() - (b - a).y() * (b2 - a2).x(), (b - a).dot(b2 - a2));
     const Eigen::RowVector2d t = 0.5 * (a2 + b2) - rotate(0.5 * (a + b), angle);
     worst = std::max(worst, (d.vertices.row(v) - (rotate(mesh.V.row(v), angle) + t)).norm());
   }
@@ -251,7 +255,8 @@ TEST_CASE("pose deformer untangling: off, the ARAP result is returned as it is",
   off.untangle_rounds = 0;
   const PoseDeformer plain(c.mesh.V, c.mesh.F, rest, off), untangled(c.mesh.V, c.mesh.F, rest);
   const Posture p = crease_postures(rest)[1];
-  const PoseDeformation a = plain.deform(p.joints, p.depth), b = untangled.deform(p.joints, p.depth);
+  const PoseDeformation a = plain.deform(p.joints, p.depth),
+                        b = untangled.deform(p.joints, p.depth);
   CHECK(a.untangle_rounds == 0);
   CHECK(a.released_vertices == 0);
   CHECK(a.rigid == plain.rigid_bone());

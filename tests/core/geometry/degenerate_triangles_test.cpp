@@ -13,8 +13,8 @@ using morphkit::Triangles;
 
 TEST_CASE("degenerate_triangles: slivers and clockwise triangles, not small fat ones") {
   Points2 V(7, 2);
-  V << 0, 0, 100, 0, 50, 80,  // a fat triangle of the mesh's size
-      50, 1e-9,               // 50, 1e-9: height 1e-9 over a 100 edge, diagonal ~128: flagged
+  V << 0, 0, 100, 0, 50, 80,     // a fat triangle of the mesh's size
+      50, 1e-9,                  // 50, 1e-9: height 1e-9 over a 100 edge, diagonal ~128: flagged
       1, 1, 1.001, 1, 1, 1.001;  // a tiny fat triangle
   Triangles F(4, 3);
   F << 0, 1, 2,  // fat

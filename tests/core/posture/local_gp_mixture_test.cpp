@@ -3,8 +3,8 @@
 // of each local model, the isotropic kernel, and the robust (leave-one-out) fit.
 #include "core/posture/local_gp_mixture.h"
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/posture/random.h"

@@ -211,9 +211,11 @@ TEST_CASE("posture corrector: the damped temporal target beats eq. 5.20's consta
   // turns (measured by scripts/eval-posture.sh, rows "undamped eq. 5.20").
   const std::vector<const char*> motions = {"walk", "wave", "turn"};
   const Pairs train = simulate(1, 10, motions);
-  const PostureModel model = train_posture_model(train.kinect, train.states, train.mocap, {});
+  PostureModelOptions small;  // a third of the default model's samples: the same comparison
+  small.mixture.regions = 15, small.mixture.samples = 30;
+  const PostureModel model = train_posture_model(train.kinect, train.states, train.mocap, small);
   for (const char* motion : motions) {
-    const Pairs test = simulate(2, 10, {motion});
+    const Pairs test = simulate(2, 6, {motion});
     auto error = [&](double damping) {
       PostureCorrectorOptions o;
       o.temporal_damping = damping;

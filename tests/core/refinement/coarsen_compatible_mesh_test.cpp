@@ -36,7 +36,8 @@ TEST_CASE("coarsen_compatible_mesh: removes Steiner points, keeps validity, floo
   for (const auto& c : morphkit::test::random_meshes(6, 5)) {
     const CompatibleMesh fine = over_refined(c.mesh);
     RefinementMesh m(fine);
-    const std::array<double, 2> floor{std::min(15.0, m.min_angle(0)), std::min(15.0, m.min_angle(1))};
+    const std::array<double, 2> floor{std::min(15.0, m.min_angle(0)),
+                                      std::min(15.0, m.min_angle(1))};
     const int steiner = m.num_steiner();
     const auto r = morphkit::coarsen_compatible_mesh(m, floor);
     INFO(c.name);

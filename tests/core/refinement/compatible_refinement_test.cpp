@@ -39,7 +39,8 @@ void require_guarantees(const MeshCase& c, const CompatibleRefinementOptions& op
   const double after = std::min(min_angle_of(r.mesh, 0), min_angle_of(r.mesh, 1));
   REQUIRE(after >= before);
   for (int side = 0; side < 2; ++side)
-    REQUIRE(min_angle_of(r.mesh, side) >= std::min(min_angle_of(c.mesh, side), r.target_angle[side]));
+    REQUIRE(min_angle_of(r.mesh, side) >=
+            std::min(min_angle_of(c.mesh, side), r.target_angle[side]));
   const int n = c.mesh.num_input_vertices;
   REQUIRE(r.mesh.num_input_vertices == n);
   REQUIRE(r.mesh.source.topRows(n) == c.mesh.source.topRows(n));
@@ -235,7 +236,8 @@ TEST_CASE("compatible_refinement: regression: a split sliver half rounding to ne
   const auto& F = j["triangles"];
   mesh.triangles.resize(static_cast<Eigen::Index>(F.size()), 3);
   for (std::size_t f = 0; f < F.size(); ++f)
-    for (int k = 0; k < 3; ++k) mesh.triangles(static_cast<Eigen::Index>(f), k) = F[f][k].get<int>();
+    for (int k = 0; k < 3; ++k)
+      mesh.triangles(static_cast<Eigen::Index>(f), k) = F[f][k].get<int>();
   mesh.boundary = j["boundary"].get<std::vector<int>>();
   mesh.num_input_vertices = j["num_input_vertices"].get<int>();
   REQUIRE(check_compatible_mesh(mesh).ok);

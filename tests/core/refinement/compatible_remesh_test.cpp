@@ -31,8 +31,8 @@ TEST_CASE("compatible_remesh: random and corpus meshes stay valid with their inp
     REQUIRE(r.edge_length[0] > 0.0);
     REQUIRE(r.edge_length[1] > 0.0);
     for (int v = 0; v < c.mesh.num_input_vertices; ++v) {
-      const bool boundary = std::find(c.mesh.boundary.begin(), c.mesh.boundary.end(), v) !=
-                            c.mesh.boundary.end();
+      const bool boundary =
+          std::find(c.mesh.boundary.begin(), c.mesh.boundary.end(), v) != c.mesh.boundary.end();
       if (!boundary) continue;  // interior input vertices are free to move
       REQUIRE(out.source.row(v) == c.mesh.source.row(v));
       REQUIRE(out.target.row(v) == c.mesh.target.row(v));

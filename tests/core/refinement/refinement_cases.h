@@ -11,8 +11,8 @@
 
 #include "core/refinement/refinement_mesh.h"
 #include "core/triangulation/check_compatible_mesh.h"
-#include "core/triangulation/compatible_triangulation.h"
 #include "core/triangulation/check_helpers.h"
+#include "core/triangulation/compatible_triangulation.h"
 #include "core/triangulation/mesh_quality.h"
 #include "support/test_polygons.h"
 

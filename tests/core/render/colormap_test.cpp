@@ -16,7 +16,7 @@ using morphkit::Rgba8;
 
 TEST_CASE("colormap: known colours at the ends and the middle of each scale", "[render]") {
   CHECK(colormap(ColorScale::diverging, 0) == Rgba8{210, 210, 210, 255});  // visible on white
-  CHECK(colormap(ColorScale::diverging, 1) == Rgba8{255, 38, 38, 255});  // 255 * 0.15
+  CHECK(colormap(ColorScale::diverging, 1) == Rgba8{255, 38, 38, 255});    // 255 * 0.15
   CHECK(colormap(ColorScale::diverging, -1) == Rgba8{38, 38, 255, 255});
   CHECK(colormap(ColorScale::sequential, 0) == Rgba8{68, 1, 84, 255});
   CHECK(colormap(ColorScale::sequential, 0.5) == Rgba8{33, 145, 140, 255});
