@@ -13,7 +13,7 @@ option(MORPHKIT_BUILD_TESTS "Build the test suite" ${MORPHKIT_TOP_LEVEL})
 option(MORPHKIT_BUILD_BENCH "Build the benchmarks" ${MORPHKIT_TOP_LEVEL})
 option(MORPHKIT_WERROR "Treat warnings as errors" OFF)
 # Precompiled Eigen (and Catch2 in the tests): the two headers are most of the compile time of a
-# unit (about 2 of 3 s per test file), and CI builds everything twice. OFF to check that every file
+# unit (most of it in a test file), and CI builds everything twice. OFF to check that every file
 # includes what it uses.
 option(MORPHKIT_PRECOMPILE_HEADERS "Precompile Eigen and Catch2" ON)
 
