@@ -10,6 +10,9 @@
 #include <sstream>
 #include <vector>
 
+#include "core/geometry/closed_segments_intersect.h"
+#include "core/geometry/orient2d_sign.h"
+
 namespace morphkit {
 namespace {
 
@@ -21,101 +24,18 @@ struct Pt {
 bool lex_less(const Pt& a, const Pt& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 bool same(const Pt& a, const Pt& b) { return a.x == b.x && a.y == b.y; }
 
-// Error-free product: a * b == hi + lo exactly (barring underflow).
-void two_product(double a, double b, double& hi, double& lo) {
-  hi = a * b;
-  lo = std::fma(a, b, -hi);
-}
-
-// Shewchuk's Grow-Expansion with zero elimination: e (non-overlapping, increasing magnitude) += b.
-void grow_expansion(std::vector<double>& e, double b) {
-  std::vector<double> out;
-  out.reserve(e.size() + 1);
-  double q = b;
-  for (double ei : e) {
-    const double sum = q + ei;
-    const double bv = sum - q;
-    const double err = (q - (sum - bv)) + (ei - bv);
-    if (err != 0.0) out.push_back(err);
-    q = sum;
-  }
-  if (q != 0.0) out.push_back(q);
-  e.swap(out);
-}
-
-// Exact sign of the orientation determinant, by expansion arithmetic on its six products.
-int orient_exact(const Pt& a, const Pt& b, const Pt& c) {
-  const double terms[6][2] = {{b.x, c.y},  {-b.x, a.y}, {-a.x, c.y},
-                              {-b.y, c.x}, {b.y, a.x},  {a.y, c.x}};
-  std::vector<double> e;
-  e.reserve(12);
-  for (const auto& t : terms) {
-    double hi = 0.0;
-    double lo = 0.0;
-    two_product(t[0], t[1], hi, lo);
-    grow_expansion(e, lo);
-    grow_expansion(e, hi);
-  }
-  if (e.empty()) return 0;
-  return e.back() > 0.0 ? 1 : -1;
-}
-
-int sign(double v) { return (v > 0.0) - (v < 0.0); }
-
-// Sign of orient2d(a, b, c): +1 if c is left of a->b. Floating-point filter of Shewchuk's
-// orient2d, exact fallback when the filter cannot decide.
+// Sign of orient2d(a, b, c): +1 if c is left of a->b (exact, see orient2d_sign()).
 int orient(const Pt& a, const Pt& b, const Pt& c) {
-  const double detleft = (a.x - c.x) * (b.y - c.y);
-  const double detright = (a.y - c.y) * (b.x - c.x);
-  const double det = detleft - detright;
-  double detsum = 0.0;
-  if (detleft > 0.0) {
-    if (detright <= 0.0) return sign(det);
-    detsum = detleft + detright;
-  } else if (detleft < 0.0) {
-    if (detright >= 0.0) return sign(det);
-    detsum = -detleft - detright;
-  } else {
-    return sign(det);
-  }
-  constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
-  constexpr double kErrBound = (3.0 + 16.0 * kEps) * kEps;
-  const double bound = kErrBound * detsum;
-  if (det >= bound || -det >= bound) return sign(det);
-  return orient_exact(a, b, c);
-}
-
-// p is collinear with segment ab: is it inside the closed segment?
-bool on_segment(const Pt& a, const Pt& b, const Pt& p) {
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
-         p.y <= std::max(a.y, b.y);
+  return orient2d_sign(Vec2(a.x, a.y), Vec2(b.x, b.y), Vec2(c.x, c.y));
 }
 
 // Closed segments ab and cd intersect; `at` receives one common point (approximate for crossings).
 bool segments_intersect(const Pt& a, const Pt& b, const Pt& c, const Pt& d, Pt& at) {
-  const int d1 = orient(c, d, a);
-  const int d2 = orient(c, d, b);
-  const int d3 = orient(a, b, c);
-  const int d4 = orient(a, b, d);
-  if (d1 * d2 < 0 && d3 * d4 < 0) {
-    const double ta = std::abs((c.x - a.x) * (d.y - c.y) - (c.y - a.y) * (d.x - c.x));
-    const double tb = std::abs((c.x - b.x) * (d.y - c.y) - (c.y - b.y) * (d.x - c.x));
-    const double t = ta + tb > 0.0 ? ta / (ta + tb) : 0.5;  // only for the message
-    at = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-    return true;
-  }
-  const Pt* touching = nullptr;
-  if (d1 == 0 && on_segment(c, d, a)) {
-    touching = &a;
-  } else if (d2 == 0 && on_segment(c, d, b)) {
-    touching = &b;
-  } else if (d3 == 0 && on_segment(a, b, c)) {
-    touching = &c;
-  } else if (d4 == 0 && on_segment(a, b, d)) {
-    touching = &d;
-  }
-  if (touching != nullptr) at = *touching;
-  return touching != nullptr;
+  Vec2 common(0.0, 0.0);
+  const bool hit = closed_segments_intersect(Vec2(a.x, a.y), Vec2(b.x, b.y), Vec2(c.x, c.y),
+                                             Vec2(d.x, d.y), &common);
+  if (hit) at = {common.x(), common.y()};
+  return hit;
 }
 
 std::string fmt(double v) {
