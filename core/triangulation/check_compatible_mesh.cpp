@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/geometry/polygon_with_holes_problem.h"
 #include "core/geometry/validate_polygon.h"
 
 namespace morphkit {
@@ -153,81 +154,128 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
     i = j;
   }
 
-  int start = -1;
-  for (int v = 0; v < nv && start < 0; ++v) {
-    if (boundary_next[v] != -1) start = v;
-  }
-  if (start < 0) return fail("mesh has no boundary edge (closed surface)");
-  std::vector<int> loop;
-  for (int v = start;;) {
-    loop.push_back(v);
-    v = boundary_next[v];
-    if (v == start) break;
-    if (v < 0 || static_cast<int>(loop.size()) > num_boundary_edges) {
-      return fail("boundary edges do not close into a loop");
+  // Every boundary loop of the triangles, each from its smallest vertex.
+  std::vector<std::vector<int>> loops;
+  std::vector<char> on_loop(nv, 0);
+  for (int start = 0; start < nv; ++start) {
+    if (boundary_next[start] == -1 || on_loop[start]) continue;
+    std::vector<int> loop;
+    for (int v = start;;) {
+      loop.push_back(v);
+      on_loop[v] = 1;
+      v = boundary_next[v];
+      if (v == start) break;
+      if (v < 0 || on_loop[v] || static_cast<int>(loop.size()) > num_boundary_edges) {
+        return fail("boundary edges do not close into a loop");
+      }
     }
+    loops.push_back(std::move(loop));
   }
-  if (static_cast<int>(loop.size()) != num_boundary_edges) {
-    return fail("boundary has more than one loop (" + to_string(loop.size()) + " of " +
+  if (loops.empty()) return fail("mesh has no boundary edge (closed surface)");
+  const int num_holes = static_cast<int>(mesh.holes.size());
+  if (num_holes == 0 && loops.size() > 1) {
+    return fail("boundary has more than one loop (" + to_string(loops[0].size()) + " of " +
                 to_string(num_boundary_edges) +
                 " boundary edges in the first): a hole or a "
                 "disconnected piece");
   }
+  if (static_cast<int>(loops.size()) != 1 + num_holes) {
+    return fail("the triangles have " + to_string(loops.size()) + " boundary loops, but the mesh lists " +
+                to_string(1 + num_holes) + " (the outer boundary and " + to_string(num_holes) +
+                " holes)");
+  }
   const int euler = nv - num_edges + nf;
-  if (euler != 1) {
+  if (euler != 1 - num_holes) {
     return fail("Euler characteristic V - E + F = " + to_string(nv) + " - " + to_string(num_edges) +
-                " + " + to_string(nf) + " = " + to_string(euler) + " (a disk has 1)");
+                " + " + to_string(nf) + " = " + to_string(euler) +
+                (num_holes == 0 ? std::string(" (a disk has 1)")
+                                : " (a disk with " + to_string(num_holes) + " holes has " +
+                                      to_string(1 - num_holes) + ")"));
   }
 
-  // mesh.boundary is in input order: the counter-clockwise loop for counter-clockwise input,
-  // its reverse for clockwise input. Either way the input vertices must increase along it.
-  const std::vector<int>& ref = mesh.boundary;
-  std::vector<int> reversed(loop.rbegin(), loop.rend());
-  if (!same_cycle(loop, ref) && !same_cycle(reversed, ref)) {
-    return fail("mesh.boundary (" + to_string(ref.size()) +
-                " vertices) is not the boundary loop of the triangles (" + to_string(loop.size()) +
-                " vertices), in either direction");
-  }
+  // mesh.boundary and each hole are in input order: for the outer loop the counter-clockwise loop
+  // for counter-clockwise input, its reverse for clockwise input. Either way the input vertices
+  // must increase along it: 0..N0-1 on the boundary, then each hole the next range.
+  std::vector<char> matched(loops.size(), 0);
   int expected = 0;
-  const auto zero = std::find(ref.begin(), ref.end(), 0);
-  if (zero == ref.end()) return fail("input vertex 0 is not on the boundary");
-  std::vector<int> inputs;  // input vertices along mesh.boundary, from vertex 0
-  for (std::size_t k = 0; k < ref.size(); ++k) {
-    const int v = ref[(static_cast<std::size_t>(zero - ref.begin()) + k) % ref.size()];
-    if (v < n_in) inputs.push_back(v);
-  }
-  bool decreasing = static_cast<int>(inputs.size()) == n_in;
-  for (int k = 1; k < n_in && decreasing; ++k) decreasing = inputs[k] == n_in - k;
-  if (decreasing) {
-    return fail(
-        "mesh.boundary lists the input vertices in decreasing order; it must keep input "
-        "order (for clockwise input: the reverse of the triangles' counter-clockwise loop)");
-  }
-  for (const int v : inputs) {
-    if (v != expected) {
-      return fail("input vertex " + to_string(v) + " found on the boundary where input vertex " +
-                  to_string(expected) + " was expected (input vertices must be in order)");
+  for (int k = -1; k < num_holes; ++k) {
+    const std::vector<int>& ref = k < 0 ? mesh.boundary : mesh.holes[static_cast<std::size_t>(k)];
+    const std::string what = k < 0 ? "mesh.boundary" : "mesh.holes[" + to_string(k) + "]";
+    bool found = false;
+    for (std::size_t l = 0; l < loops.size() && !found; ++l) {
+      if (matched[l]) continue;
+      const std::vector<int> reversed(loops[l].rbegin(), loops[l].rend());
+      found = same_cycle(loops[l], ref) || same_cycle(reversed, ref);
+      if (found) matched[l] = 1;
     }
-    ++expected;
+    if (!found && k < 0 && num_holes == 0) {
+      return fail("mesh.boundary (" + to_string(ref.size()) +
+                  " vertices) is not the boundary loop of the triangles (" +
+                  to_string(loops[0].size()) + " vertices), in either direction");
+    }
+    if (!found) {
+      return fail(what + " (" + to_string(ref.size()) +
+                  " vertices) is not a boundary loop of the triangles, in either direction");
+    }
+    const auto first = std::find(ref.begin(), ref.end(), expected);
+    if (first == ref.end()) {
+      return fail(k < 0 ? std::string("input vertex 0 is not on the boundary")
+                        : "input vertex " + to_string(expected) + " is not on " + what +
+                              " (each loop holds the next range of input vertices)");
+    }
+    std::vector<int> inputs;  // input vertices along ref, from `expected`
+    for (std::size_t j = 0; j < ref.size(); ++j) {
+      const int v = ref[(static_cast<std::size_t>(first - ref.begin()) + j) % ref.size()];
+      if (v < n_in) inputs.push_back(v);
+    }
+    const int m = static_cast<int>(inputs.size());
+    bool decreasing = m >= 3;
+    for (int j = 1; j < m && decreasing; ++j) decreasing = inputs[j] == expected + m - j;
+    if (decreasing) {
+      return fail(what +
+                  " lists the input vertices in decreasing order; it must keep input "
+                  "order (for clockwise input: the reverse of the triangles' counter-clockwise "
+                  "loop)");
+    }
+    for (const int v : inputs) {
+      if (v != expected) {
+        return fail("input vertex " + to_string(v) + " found on " +
+                    (k < 0 ? std::string("the boundary") : what) + " where input vertex " +
+                    to_string(expected) + " was expected (input vertices must be in order)");
+      }
+      ++expected;
+    }
   }
   if (expected != n_in) {
     return fail("input vertex " + to_string(expected) + " is not on the boundary");
   }
 
-  // Positive triangles plus a simple boundary make each mesh an embedding of the disk. A layered
-  // source (a posed body) is only locally injective: its parts may overlap, drawn by depth.
+  // Positive triangles plus simple, disjoint, properly nested loops make each mesh an embedding of
+  // the disk with holes. A layered source (a posed body) is only locally injective: its parts may
+  // overlap, drawn by depth.
+  const auto positions = [](const Points2& V, const std::vector<int>& ref) {
+    Points2 poly(static_cast<Eigen::Index>(ref.size()), 2);
+    for (std::size_t k = 0; k < ref.size(); ++k) poly.row(static_cast<Eigen::Index>(k)) = V.row(ref[k]);
+    return poly;
+  };
   for (const Points2* V : {&S, &T}) {
     if (V == &S && mesh.layers.depth.size() != 0) continue;
-    Points2 poly(static_cast<Eigen::Index>(ref.size()), 2);
-    for (std::size_t k = 0; k < ref.size(); ++k) {
-      poly.row(static_cast<Eigen::Index>(k)) =
-          V->row(ref[(static_cast<std::size_t>(zero - ref.begin()) + k) % ref.size()]);
-    }
+    const std::vector<int>& ref = mesh.boundary;
+    const auto zero = std::find(ref.begin(), ref.end(), 0);
+    std::vector<int> from_zero(zero, ref.end());
+    from_zero.insert(from_zero.end(), ref.begin(), zero);
     try {
-      validate_polygon(poly, "boundary");
+      validate_polygon(positions(*V, from_zero), "boundary");
     } catch (const std::exception& e) {
       return fail(std::string(V == &S ? "source " : "target ") + e.what() +
                   " (indices are positions along mesh.boundary from vertex 0)");
+    }
+    if (num_holes == 0) continue;
+    PolygonWithHoles shape{positions(*V, ref), {}};
+    for (const std::vector<int>& hole : mesh.holes) shape.holes.push_back(positions(*V, hole));
+    if (const auto problem = polygon_with_holes_problem(shape)) {
+      return fail(std::string(V == &S ? "source: " : "target: ") + *problem +
+                  " (vertex indices are positions along mesh.boundary and mesh.holes)");
     }
   }
   return {};

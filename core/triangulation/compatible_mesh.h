@@ -14,14 +14,20 @@ namespace morphkit {
 /// - source and target have the same number of rows #V;
 /// - rows 0..num_input_vertices-1 are the input polygon vertices in input order, Steiner points follow;
 /// - every triangle is counter-clockwise with strictly positive area in both meshes;
-/// - the triangles form a disk whose boundary loop is `boundary`;
-/// - the boundary is a simple polygon in each mesh, except that a source with a per-triangle depth
+/// - the triangles form a disk whose boundary loop is `boundary`, or with holes a disk with
+///   holes.size() holes: one boundary loop per entry of `holes` besides `boundary`;
+/// - the input vertices are numbered along the loops: `boundary` holds 0..N0-1 in order, hole 0
+///   the next N1 indices in order, and so on (Steiner points may sit between them);
+/// - the boundary is a simple polygon in each mesh, each hole inside it, no two loops touching,
+///   except that a source with a per-triangle depth
 ///   (layers.depth, a posed body from pose-deform) may overlap itself: it is drawn far to near.
 struct CompatibleMesh {
   Points2 source;              ///< #V by 2 source vertex positions
   Points2 target;              ///< #V by 2 target vertex positions
   Triangles triangles;         ///< #F by 3, counter-clockwise in both meshes
-  std::vector<int> boundary;   ///< boundary loop, in input order (0..N-1, boundary Steiner points between)
+  std::vector<int> boundary;   ///< outer boundary loop, in input order (boundary Steiner points between)
+  /// one loop per hole, in input order, in the same indexing as `boundary`; empty for a disk
+  std::vector<std::vector<int>> holes;
   int num_input_vertices = 0;  ///< N: vertices that came from the input polygons
   TriangleLayers layers;       ///< optional per-triangle depth and body parts of the source
 };

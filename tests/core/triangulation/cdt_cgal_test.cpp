@@ -133,3 +133,27 @@ TEST_CASE("cdt_polygon: what is not a simple polygon throws InvalidInput") {
   CHECK_THROWS_AS(cdt_polygon(polygon({0, 0, 4, 0, 4, 3, 2.5, 3, 2, 0, 1.5, 3, 0, 3})),
                   InvalidInput);
 }
+
+TEST_CASE("cdt_domain: a square with a hole and a constraint segment") {
+  morphkit::Points2 V(8, 2);
+  V << 0, 0, 10, 0, 10, 10, 0, 10, 4, 4, 4, 6, 6, 6, 6, 4;
+  const std::vector<std::vector<int>> loops{{0, 1, 2, 3}, {4, 5, 6, 7}};
+  const morphkit::Triangles F = morphkit::cdt_domain(V, loops, {{{0, 4}}});
+  // An annulus with 8 vertices and no new ones: V - E + F = 0 and E = 2 * 8 + ... gives F = 8.
+  CHECK(F.rows() == 8);
+  double area2 = 0.0;
+  bool has_cut_edge = false;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const auto a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    const double t = (b(0) - a(0)) * (c(1) - a(1)) - (b(1) - a(1)) * (c(0) - a(0));
+    CHECK(t > 0.0);
+    area2 += t;
+    for (int k = 0; k < 3; ++k) {
+      const int u = F(f, k), w = F(f, (k + 1) % 3);
+      has_cut_edge = has_cut_edge || (std::min(u, w) == 0 && std::max(u, w) == 4);
+    }
+  }
+  CHECK(area2 == Approx(2 * (100 - 4)));
+  CHECK(has_cut_edge);
+  CHECK_THROWS_AS(morphkit::cdt_domain(V, loops, {{{0, 6}}}), morphkit::InvalidInput);  // crosses the hole
+}

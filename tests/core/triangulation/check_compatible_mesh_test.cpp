@@ -215,3 +215,59 @@ TEST_CASE("check_compatible_mesh: positive triangles whose boundary wraps twice"
   CHECK(contains(p, "target boundary: edges "));
   CHECK(contains(p, "intersect"));
 }
+
+namespace {
+
+// Square [0, 3]^2 (vertices 0..3) around the hole [1, 2]^2 (4..7, both counter-clockwise in input
+// order): 8 triangles, two per side.
+CompatibleMesh annulus_mesh() {
+  CompatibleMesh m;
+  m.source = polygon({0, 0, 3, 0, 3, 3, 0, 3, 1, 1, 2, 1, 2, 2, 1, 2});
+  m.target = m.source;
+  m.target.col(0) *= 2.0;
+  m.triangles.resize(8, 3);
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    m.triangles.row(2 * i) << i, j, 4 + j;
+    m.triangles.row(2 * i + 1) << i, 4 + j, 4 + i;
+  }
+  m.boundary = {0, 1, 2, 3};
+  m.holes = {{4, 5, 6, 7}};
+  m.num_input_vertices = 8;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("check_compatible_mesh: a mesh with a hole is valid when the hole is listed") {
+  CompatibleMesh m = annulus_mesh();
+  const auto v = check_compatible_mesh(m);
+  INFO(v.problem);
+  CHECK(v.ok);
+  m.holes[0] = {7, 6, 5, 4};  // the other direction is the same loop: the input order is checked
+  CHECK(contains(check_compatible_mesh(m).problem, "mesh.holes[0] lists the input vertices in "
+                                                   "decreasing order"));
+  m.holes[0] = {5, 6, 7, 4};  // another start
+  CHECK(check_compatible_mesh(m).ok);
+}
+
+TEST_CASE("check_compatible_mesh: holes missing, extra, or out of order are refused") {
+  CompatibleMesh m = annulus_mesh();
+  m.holes.clear();
+  CHECK(contains(check_compatible_mesh(m).problem, "boundary has more than one loop"));
+  m = annulus_mesh();
+  m.holes.push_back({4, 5, 6});
+  CHECK(contains(check_compatible_mesh(m).problem,
+                 "the triangles have 2 boundary loops, but the mesh lists 3"));
+  m = annulus_mesh();
+  m.holes[0] = {4, 5, 6};
+  CHECK(contains(check_compatible_mesh(m).problem,
+                 "mesh.holes[0] (3 vertices) is not a boundary loop"));
+  // Input numbering: the hole must hold the indices after the outer loop's, in order.
+  m = annulus_mesh();
+  m.num_input_vertices = 6;  // 6, 7 become Steiner points: fine, they are on the hole
+  CHECK(check_compatible_mesh(m).ok);
+  m = annulus_mesh();
+  std::swap(m.boundary, m.holes[0]);  // the outer loop listed as the hole
+  CHECK(contains(check_compatible_mesh(m).problem, "input vertex 0 is not on the boundary"));
+}
