@@ -111,13 +111,16 @@ std::string JsonChecker::string(const Json& v, const std::string& path) const {
   return v.get<std::string>();
 }
 
-void JsonChecker::version(const Json& root, bool required, int supported) const {
+int JsonChecker::version(const Json& root, bool required, int supported) const {
   const Json* v = required ? &member(root, "", "version") : optional_member(root, "version");
-  if (!v) return;
-  if (!v->is_number_integer() || v->get<std::int64_t>() != supported) {
+  if (!v) return 1;
+  if (!v->is_number_integer() || v->get<std::int64_t>() < 1 ||
+      v->get<std::int64_t>() > supported) {
     fail("version", "unsupported version " + v->dump() + " (this build reads version " +
-                        std::to_string(supported) + ")");
+                        (supported == 1 ? std::string("1") : "1 to " + std::to_string(supported)) +
+                        ")");
   }
+  return static_cast<int>(v->get<std::int64_t>());
 }
 
 Points2 JsonChecker::points(const Json& v, const std::string& path) const {

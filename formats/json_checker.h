@@ -43,8 +43,9 @@ public:
   int integer(const Json& v, const std::string& path, long long lo, long long hi) const;
   std::string string(const Json& v, const std::string& path) const;
 
-  /// Requires an optional "version" member (when `required` is false) to equal `supported`.
-  void version(const Json& root, bool required, int supported = 1) const;
+  /// Requires an optional "version" member (when `required` is false) to be an integer in
+  /// 1..`supported`. @return the version read, 1 when absent.
+  int version(const Json& root, bool required, int supported = 1) const;
   /// An array of [x, y] number pairs as a #P by 2 matrix.
   Points2 points(const Json& v, const std::string& path) const;
 

@@ -40,6 +40,11 @@ void check_writable(const CompatibleMesh& mesh) {
   for (int b : mesh.boundary) {
     if (!in_range(b)) fail("boundary vertex index out of range");
   }
+  for (const std::vector<int>& hole : mesh.holes) {
+    for (int b : hole) {
+      if (!in_range(b)) fail("hole vertex index out of range");
+    }
+  }
   try {
     check_triangle_layers(mesh.layers, static_cast<long>(mesh.triangles.rows()));
   } catch (const InvalidInput& e) {
@@ -59,6 +64,26 @@ void write_side(std::ostream& out, const char* key, const Points2& V, const std:
   if (!image.empty()) out << ",\n    \"image\": " << quoted(image);
   if (width > 0 && height > 0) out << ",\n    \"image_size\": [" << width << ", " << height << "]";
   out << "\n  },\n";
+}
+
+void write_loop(std::ostream& out, const std::vector<int>& loop, const char* indent) {
+  out << "[";
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    out << (i == 0 ? "\n" : i % kIndicesPerLine == 0 ? ",\n" : ", ")
+        << (i % kIndicesPerLine == 0 ? std::string(indent) + "  " : std::string()) << loop[i];
+  }
+  out << (loop.empty() ? std::string("]") : "\n" + std::string(indent) + "]");
+}
+
+std::vector<int> read_loop(const JsonChecker& check, const Json& v, const std::string& at,
+                           long long n) {
+  const Json& loop = check.array(v, at);
+  if (loop.size() < 3) check.fail(at, "fewer than 3 vertices");
+  std::vector<int> out;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    out.push_back(check.integer(loop[i], JsonChecker::index(at, i), 0, n - 1));
+  }
+  return out;
 }
 
 Points2 read_side(const JsonChecker& check, const Json& root, const char* key, std::string* file,
@@ -85,8 +110,8 @@ void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
                                 const MeshProvenance& provenance) {
   check_writable(mesh);
   const MeshProvenance& p = provenance;
-  out << "{\n  \"type\": \"compatible_mesh\",\n  \"version\": 1,\n  \"num_input_vertices\": "
-      << mesh.num_input_vertices << ",\n";
+  out << "{\n  \"type\": \"compatible_mesh\",\n  \"version\": " << (mesh.holes.empty() ? 1 : 2)
+      << ",\n  \"num_input_vertices\": " << mesh.num_input_vertices << ",\n";
   write_side(out, "source", mesh.source, p.source_file, p.source_image, p.source_image_width,
              p.source_image_height);
   write_side(out, "target", mesh.target, p.target_file, p.target_image, p.target_image_width,
@@ -98,11 +123,17 @@ void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
   }
   out << (mesh.triangles.rows() ? "\n  ],\n" : "],\n");
   write_triangle_layers(out, mesh.layers);
-  out << "  \"boundary\": [";
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    out << (i == 0 ? "\n    " : i % kIndicesPerLine == 0 ? ",\n    " : ", ") << mesh.boundary[i];
+  out << "  \"boundary\": ";
+  write_loop(out, mesh.boundary, "  ");
+  if (!mesh.holes.empty()) {
+    out << ",\n  \"holes\": [";
+    for (std::size_t k = 0; k < mesh.holes.size(); ++k) {
+      out << (k ? ",\n    " : "\n    ");
+      write_loop(out, mesh.holes[k], "    ");
+    }
+    out << "\n  ]";
   }
-  out << (mesh.boundary.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  out << "\n}\n";
 }
 
 CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& name,
@@ -114,7 +145,7 @@ CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& na
   if (type != "compatible_mesh") {
     check.fail("type", "expected \"compatible_mesh\", got \"" + type + "\"");
   }
-  check.version(root, true);
+  const int version = check.version(root, true, 2);
 
   MeshProvenance p;
   CompatibleMesh mesh;
@@ -146,11 +177,13 @@ CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& na
     }
   }
   mesh.layers = read_triangle_layers(check, root, static_cast<long>(mesh.triangles.rows()));
-  const Json& boundary = check.array(check.member(root, "", "boundary"), "boundary");
-  if (boundary.size() < 3) check.fail("boundary", "fewer than 3 vertices");
-  for (std::size_t i = 0; i < boundary.size(); ++i) {
-    mesh.boundary.push_back(
-        check.integer(boundary[i], JsonChecker::index("boundary", i), 0, n - 1));
+  mesh.boundary = read_loop(check, check.member(root, "", "boundary"), "boundary", n);
+  if (const Json* holes = check.optional_member(root, "holes")) {
+    if (version < 2) check.fail("holes", "holes need \"version\": 2");
+    check.array(*holes, "holes");
+    for (std::size_t k = 0; k < holes->size(); ++k) {
+      mesh.holes.push_back(read_loop(check, (*holes)[k], JsonChecker::index("holes", k), n));
+    }
   }
   if (provenance) *provenance = p;
   return mesh;

@@ -20,7 +20,9 @@ struct MeshProvenance {
   int target_image_width = 0, target_image_height = 0;
 };
 
-/// Writes the compatible-mesh JSON (docs/formats.md, "type": "compatible_mesh", "version": 1).
+/// Writes the compatible-mesh JSON (docs/formats.md, "type": "compatible_mesh"): "version": 1 for
+/// a mesh without holes (byte for byte the format of earlier releases), "version": 2 with a
+/// "holes" array (one vertex loop per hole) after "boundary".
 /// Coordinates are printed in shortest round-trip form (at most 17 significant digits, exact),
 /// keys in a fixed order, one vertex or triangle per line; provenance fields only when non-empty.
 /// @throws InvalidInput if the counts differ, a coordinate is non-finite or an index is out of
@@ -36,8 +38,9 @@ constexpr std::size_t kMaxCompatibleMeshJsonBytes = std::size_t{128} << 20;
 /// @param name  file name used in error messages.
 /// @throws FormatError with the JSON path of the problem ("triangles[5][2]: integer 12 out of range
 ///   [0, 11]"), e.g. wrong "type", "version" other than 1, missing field, wrong type, target and
-///   source vertex counts differing, num_input_vertices outside [3, #V], boundary shorter than 3,
-///   or a file over kMaxCompatibleMeshJsonBytes.
+///   source vertex counts differing, num_input_vertices outside [3, #V], boundary or a hole
+///   shorter than 3, "holes" in a version 1 file, or a file over kMaxCompatibleMeshJsonBytes.
+///   Versions 1 and 2 are read.
 CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& name,
                                          MeshProvenance* provenance = nullptr);
 

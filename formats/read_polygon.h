@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/geometry/polygon.h"
 
@@ -14,6 +15,10 @@ struct SilhouetteOptions {
   double simplify_tolerance = 1.0;
   /// Grey level above which a pixel is inside the shape (white shape on black). Default 127.
   int threshold = 127;
+  /// Holes and further parts whose traced polygon (through boundary pixel centres) encloses less
+  /// than this many square pixels are ignored, each named in PolygonInput::notes. Default 8
+  /// (a hole of about 2 by 2 pixels or less).
+  double min_area = 8.0;
 };
 
 /// A polygon read from a file, with where it came from.
@@ -21,6 +26,12 @@ struct PolygonInput {
   Points2 polygon;       ///< #P by 2, in the file's order (JSON), or for images in the pixel
                          ///< frame (x right, y down, pixel centres at integers, origin at the
                          ///< top-left pixel's centre) with signed_area2() > 0 on those numbers
+  std::vector<Points2> holes;  ///< one loop per hole: JSON in file order; images clockwise in
+                               ///< the raw numbers (opposite to `polygon`), sorted by top-most
+                               ///< then left-most vertex, each starting there
+  /// What was ignored, one line each, for the caller to print (always, not only with -v):
+  /// images: parts other than the largest, holes and parts below min_area.
+  std::vector<std::string> notes;
   std::string kind;      ///< "json" or "image"
   int image_width = 0;   ///< for images: width in pixels
   int image_height = 0;  ///< for images: height in pixels
@@ -30,8 +41,9 @@ struct PolygonInput {
 /// formats/silhouette.h; JSON files are limited by kMaxPolygonJsonBytes).
 constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{256} << 20;
 
-/// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...]}`, see docs/formats.md) or from a
-/// silhouette image (.png, .gif, .pgm, .bmp...): the largest outer contour of the thresholded mask.
+/// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...], "holes": [...]}`, see
+/// docs/formats.md) or from a silhouette image (.png, .gif, .pgm, .bmp...): the largest outer
+/// contour of the thresholded mask and its holes (read_silhouette()).
 /// The format is chosen by extension; "-" reads JSON from stdin.
 /// @throws FormatError naming the file and the problem (missing, not JSON, wrong field types,
 ///   empty image, no shape in the image, a file over the size limits, ...). Geometric validity is

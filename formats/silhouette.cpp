@@ -6,13 +6,18 @@
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <iomanip>
+#include <locale>
 #include <map>
+#include <sstream>
+#include <string>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
 #include "core/errors.h"
 #include "core/geometry/polygon_problem.h"
+#include "core/geometry/polygon_with_holes_problem.h"
 #include "formats/format_error.h"
 #include "formats/image_decoder.h"
 #include "formats/read_text_file.h"
@@ -109,14 +114,19 @@ bool is_simple(const Contour& c) {
 
 // Douglas-Peucker can cut across a narrow part; halve the tolerance until the result is simple.
 // Below a quarter pixel it keeps the (simple, pinch-free) traced contour.
+Contour simplified_once(const Contour& traced, double tolerance) {
+  if (tolerance <= 0.0) return clean_cyclic(traced, true);
+  Contour c;
+  cv::approxPolyDP(traced, c, tolerance, true);
+  return clean_cyclic(c, true);
+}
+
 Contour simplified(const Contour& traced, double tolerance) {
   for (; tolerance >= 0.25; tolerance /= 2) {
-    Contour c;
-    cv::approxPolyDP(traced, c, tolerance, true);
-    c = clean_cyclic(c, true);
+    Contour c = simplified_once(traced, tolerance);
     if (c.size() >= 3 && is_simple(c)) return c;
   }
-  return clean_cyclic(traced, true);
+  return simplified_once(traced, 0.0);
 }
 
 const Contour& largest_contour(const std::vector<Contour>& contours) {
@@ -221,16 +231,110 @@ GreyImage decode_silhouette_image(const std::string& bytes, const std::string& p
   return image;
 }
 
+// Oriented (signed area2 positive, or negative for holes) and started at the top-most, then
+// left-most point, as Points2.
+Points2 to_points(Contour contour, bool positive) {
+  if ((area2(contour) > 0) != positive) std::reverse(contour.begin(), contour.end());
+  const auto top_left = std::min_element(contour.begin(), contour.end(), [](auto& a, auto& b) {
+    return a.y != b.y ? a.y < b.y : a.x < b.x;
+  });
+  std::rotate(contour.begin(), top_left, contour.end());
+  Points2 P(static_cast<Eigen::Index>(contour.size()), 2);
+  for (std::size_t i = 0; i < contour.size(); ++i) {
+    P(static_cast<Eigen::Index>(i), 0) = contour[i].x;
+    P(static_cast<Eigen::Index>(i), 1) = contour[i].y;
+  }
+  return P;
+}
+
+std::string area_text(double area) {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s << std::fixed << std::setprecision(1) << area;
+  return s.str();
+}
+
+std::string where(const Contour& c) {
+  const auto top_left = std::min_element(c.begin(), c.end(), [](auto& a, auto& b) {
+    return a.y != b.y ? a.y < b.y : a.x < b.x;
+  });
+  return "(" + std::to_string(top_left->x) + ", " + std::to_string(top_left->y) + ")";
+}
+
+// The holes of the largest part (RETR_CCOMP: the children of the largest top-level contour),
+// cleaned like the outer contour; every ignored part and hole goes to `notes`.
+std::vector<Contour> traced_holes(const cv::Mat& padded, double min_area,
+                                  std::vector<std::string>* notes) {
+  std::vector<Contour> all;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(padded, all, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE,
+                   cv::Point(-1, -1));
+  std::vector<Contour> top;
+  std::vector<int> top_index;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (hierarchy[i][3] < 0) {
+      top.push_back(all[i]);
+      top_index.push_back(static_cast<int>(i));
+    }
+  }
+  if (top.empty()) return {};
+  const int chosen =
+      top_index[static_cast<std::size_t>(&largest_contour(top) - top.data())];
+  const auto note = [&](const std::string& line) {
+    if (notes) notes->push_back(line);
+  };
+  for (const int i : top_index) {
+    if (i == chosen) continue;
+    const double area = cv::contourArea(all[i]);
+    note("ignored a part of " + area_text(area) + " px^2 at " + where(all[i]) +
+         (area < min_area ? " (below the minimum area of " + area_text(min_area) + " px^2)"
+                          : " (only the largest part is kept: several parts are not supported "
+                            "yet)"));
+  }
+  std::vector<Contour> holes;
+  for (int i = hierarchy[chosen][2]; i >= 0; i = hierarchy[i][0]) {
+    const double area = cv::contourArea(all[i]);
+    Contour hole = without_pinches(clean_cyclic(all[i], false));
+    if (area < min_area || hole.size() < 3) {
+      note("ignored a hole of " + area_text(area) + " px^2 at " + where(all[i]) +
+           " (below the minimum area of " + area_text(min_area) + " px^2)");
+      continue;
+    }
+    holes.push_back(std::move(hole));
+  }
+  return holes;
+}
+
+// Outer loop and holes simplified with one tolerance, halved until the whole shape is valid
+// (below a quarter pixel: only collinear points dropped, which the tool then checks).
+PolygonWithHoles simplified_shape(const Contour& outer, const std::vector<Contour>& holes,
+                                  double tolerance) {
+  for (double t = tolerance;; t = t / 2 >= 0.25 ? t / 2 : 0.0) {
+    PolygonWithHoles shape;
+    const Contour o = simplified_once(outer, t);
+    bool ok = o.size() >= 3;
+    if (ok) shape.outer = to_points(o, true);
+    for (const Contour& h : holes) {
+      const Contour c = simplified_once(h, t);
+      ok = ok && c.size() >= 3;
+      if (ok) shape.holes.push_back(to_points(c, false));
+    }
+    if (t == 0.0 || (ok && !polygon_with_holes_problem(shape))) return shape;
+  }
+}
+
 }  // namespace
 
 Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& options,
-                         const std::string& name) {
+                         const std::string& name, std::vector<Points2>* holes,
+                         std::vector<std::string>* notes) {
   if (!(options.simplify_tolerance >= 0.0)) {
     throw InvalidInput("silhouette simplify tolerance must be >= 0");
   }
   if (options.threshold < 0 || options.threshold > 255) {
     throw InvalidInput("silhouette threshold must be in 0..255");
   }
+  if (!(options.min_area >= 0.0)) throw InvalidInput("silhouette minimum area must be >= 0");
   if (image.width <= 0 || image.height <= 0) throw FormatError(name, "empty image");
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {
     throw InvalidInput("trace_silhouette: pixel count is not width * height");
@@ -247,7 +351,18 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
     throw FormatError(name, "no foreground pixel (grey level > " +
                                 std::to_string(options.threshold) + ") in the image");
   }
-  Contour contour = without_pinches(clean_cyclic(largest_contour(contours), false));
+  const Contour traced = without_pinches(clean_cyclic(largest_contour(contours), false));
+  const std::vector<Contour> hole_contours =
+      holes ? traced_holes(padded, options.min_area, notes) : std::vector<Contour>();
+  if (!hole_contours.empty() && traced.size() >= 3) {
+    PolygonWithHoles shape = simplified_shape(traced, hole_contours, options.simplify_tolerance);
+    *holes = std::move(shape.holes);
+    std::sort(holes->begin(), holes->end(), [](const Points2& a, const Points2& b) {
+      return a(0, 1) != b(0, 1) ? a(0, 1) < b(0, 1) : a(0, 0) < b(0, 0);
+    });
+    return shape.outer;
+  }
+  Contour contour = traced;
   if (options.simplify_tolerance > 0.0 && contour.size() >= 3) {
     contour = simplified(contour, options.simplify_tolerance);
   }
@@ -255,23 +370,13 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
     throw FormatError(name, "largest shape is too thin: its contour has " +
                                 std::to_string(contour.size()) + " distinct points");
   }
-  if (area2(contour) < 0) std::reverse(contour.begin(), contour.end());
-  const auto top_left = std::min_element(contour.begin(), contour.end(), [](auto& a, auto& b) {
-    return a.y != b.y ? a.y < b.y : a.x < b.x;
-  });
-  std::rotate(contour.begin(), top_left, contour.end());
-  Points2 P(static_cast<Eigen::Index>(contour.size()), 2);
-  for (std::size_t i = 0; i < contour.size(); ++i) {
-    P(static_cast<Eigen::Index>(i), 0) = contour[i].x;
-    P(static_cast<Eigen::Index>(i), 1) = contour[i].y;
-  }
-  return P;
+  return to_points(contour, true);
 }
 
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options) {
   const GreyImage image = decode_silhouette_image(read_text_file(path, kMaxImageFileBytes), path);
   PolygonInput input;
-  input.polygon = trace_silhouette(image, options, path);
+  input.polygon = trace_silhouette(image, options, path, &input.holes, &input.notes);
   input.kind = "image";
   input.image_width = image.width;
   input.image_height = image.height;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <string>
+#include <vector>
 
 #include "formats/grey_image.h"
 #include "formats/read_polygon.h"
@@ -21,11 +22,23 @@ namespace morphkit {
 ///   (counter-clockwise in the mathematical sense; it looks clockwise on a y-down screen),
 ///   starting at the top-most, then left-most vertex.
 /// @param name  file name used in error messages.
+/// @param holes  when not null, receives the holes of that largest part (cv::findContours with
+///   RETR_CCOMP: the inner contours of its outer contour), each traced through the centres of the
+///   shape's pixels around the hole and cleaned the same way, clockwise in the raw numbers
+///   (signed_area2() < 0), starting at its top-most, then left-most vertex, sorted by that vertex
+///   (y, then x). Holes whose traced contour encloses less than options.min_area square pixels
+///   are ignored. With holes the outer loop and the holes are simplified with one tolerance,
+///   halved until the whole shape is valid (polygon_with_holes_problem()), down to only dropping
+///   collinear vertices (a wall one pixel thick may still leave a hole touching the outer loop:
+///   the caller's validation reports it). When null, holes are not traced (the shape is filled).
+/// @param notes  when holes is not null: one line per ignored part or hole (area, top-left
+///   point, why), for the caller to print.
 /// @throws FormatError for an empty image, no foreground pixel, or a largest shape that leaves
-///   fewer than 3 vertices. @throws InvalidInput for a negative tolerance or threshold not in
-///   0..255.
+///   fewer than 3 vertices. @throws InvalidInput for a negative tolerance or minimum area or a
+///   threshold not in 0..255.
 Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& options,
-                         const std::string& name);
+                         const std::string& name, std::vector<Points2>* holes = nullptr,
+                         std::vector<std::string>* notes = nullptr);
 
 /// Limits on silhouette images (decompression bombs): at most kMaxImageSide pixels a side and
 /// kMaxImagePixels in all (8192 x 8192), checked from the header before decoding.
@@ -33,7 +46,7 @@ constexpr int kMaxImageSide = 32768;
 constexpr long long kMaxImagePixels = 1LL << 26;
 
 /// Reads an image file (PNG, JPEG, GIF, BMP or PNM: decode_image() with ImageMode::kGrey) as grey
-/// levels and traces it with trace_silhouette().
+/// levels and traces it with trace_silhouette(), holes and notes included.
 /// @throws FormatError if the file is missing, cannot be decoded, is over the size limits above,
 ///   or holds no usable shape.
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options);

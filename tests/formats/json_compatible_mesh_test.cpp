@@ -145,7 +145,7 @@ TEST_CASE("read_compatible_mesh_json: malformed input gives FormatError with the
       {"\"type\": \"compatible_mesh\"", "\"type\": \"polygon\"",
        "type: expected \"compatible_mesh\", got \"polygon\""},
       {"\"type\": \"compatible_mesh\",", "", "missing field \"type\""},
-      {"\"version\": 1", "\"version\": 2", "version: unsupported version 2"},
+      {"\"version\": 1", "\"version\": 3", "version: unsupported version 3"},
       {"\"version\": 1,", "", "missing field \"version\""},
       {"\"num_input_vertices\": 4", "\"num_input_vertices\": 9",
        "num_input_vertices: 9 exceeds the number of vertices (5)"},
@@ -173,4 +173,34 @@ TEST_CASE("read_compatible_mesh_json: malformed input gives FormatError with the
     CHECK_THAT(test::format_error_message([&] { read_text(text); }),
                Catch::StartsWith("mesh.json: " + expected));
   }
+}
+
+TEST_CASE("compatible-mesh JSON with holes: version 2, exact round trip; version 1 without") {
+  CompatibleMesh mesh = fan_mesh(20, 3);
+  CHECK(written(mesh).find("\"version\": 1,") != std::string::npos);
+  CHECK(written(mesh).find("\"holes\"") == std::string::npos);
+  // The reader checks structure, not geometry: any in-range loops do for the round trip.
+  mesh.holes = {{1, 2, 3}, {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20}};
+  const std::string text = written(mesh);
+  CHECK(text.find("\"version\": 2,") != std::string::npos);
+  CHECK(text.find("  \"holes\": [\n    [\n      1, 2, 3\n    ],\n    [\n      4, 5,") !=
+        std::string::npos);
+  const CompatibleMesh back = read_text(text);
+  CHECK(back.holes == mesh.holes);
+  CHECK(back.boundary == mesh.boundary);
+  CHECK(written(back) == text);
+}
+
+TEST_CASE("compatible-mesh JSON with holes: malformed holes name the JSON path") {
+  CompatibleMesh mesh = fan_mesh(8, 2);
+  mesh.holes = {{5, 3, 1}};
+  const std::string text = written(mesh);
+  CHECK_THAT(test::format_error_message([&] { read_text(replaced(text, "\"version\": 2", "\"version\": 1")); }),
+             Catch::Contains("holes: holes need \"version\": 2"));
+  CHECK_THAT(test::format_error_message([&] { read_text(replaced(text, "5, 3, 1", "5, 3")); }),
+             Catch::Contains("holes[0]: fewer than 3 vertices"));
+  CHECK_THAT(test::format_error_message([&] { read_text(replaced(text, "5, 3, 1", "5, 3, 99")); }),
+             Catch::Contains("holes[0][2]: integer 99 out of range"));
+  mesh.holes = {{1, 2, 99}};
+  CHECK_THROWS_AS(written(mesh), InvalidInput);
 }

@@ -80,7 +80,7 @@ TEST_CASE("read_polygon_json: malformed input names the file and the JSON path")
       {"{\"polygon\": [[0, 0], [1, \"2\"]]}",
        "p.json: polygon[1][1]: expected a number, got string"},
       {"{\"polygon\": [[null, 0]]}", "p.json: polygon[0][0]: expected a number, got null"},
-      {"{\"version\": 2, \"polygon\": []}", "p.json: version: unsupported version 2"},
+      {"{\"version\": 3, \"polygon\": []}", "p.json: version: unsupported version 3"},
       {"{\"version\": \"1\", \"polygon\": []}", "p.json: version: unsupported version \"1\""},
       {"{\"polygon\": [[1e400, 0]]}", "p.json: not valid JSON: number overflow"},
   };
@@ -88,4 +88,56 @@ TEST_CASE("read_polygon_json: malformed input names the file and the JSON path")
     INFO(text);
     CHECK_THAT(test::format_error_message([&] { read_text(text); }), Catch::StartsWith(expected));
   }
+}
+
+TEST_CASE("polygon JSON with holes: version 2, exact round trip, version 1 without holes") {
+  Points2 P(4, 2), H(3, 2);
+  P << 0, 0, 10, 0, 10, 10, 0, 10;
+  H << 2, 2, 3, 5, 4.25, 2;
+  std::ostringstream out;
+  const Points2 H2 = (H.array() + 4.0).matrix();
+  write_polygon_json(out, P, {H, H2});
+  const std::string text = out.str();
+  CHECK(text.find("\"version\": 2") != std::string::npos);
+  std::istringstream in(text);
+  std::vector<Points2> holes;
+  CHECK(read_polygon_json(in, "p.json", &holes) == P);
+  REQUIRE(holes.size() == 2);
+  CHECK(holes[0] == H);
+  CHECK(holes[1] == H2);
+  std::ostringstream again;
+  write_polygon_json(again, P, holes);
+  CHECK(again.str() == text);
+  CHECK(written(P).find("\"version\": 1") != std::string::npos);  // no holes: as before
+}
+
+TEST_CASE("polygon JSON with holes: never silently filled, and checked like the outer loop") {
+  const std::string with_hole =
+      R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": [[[1, 1], [2, 1], [1, 2]]]})";
+  // A reader that takes no holes refuses the file rather than dropping them.
+  CHECK_THAT(test::format_error_message([&] { read_text(with_hole); }),
+             Catch::Contains("p.json: holes: this reader takes a polygon without holes"));
+  std::vector<Points2> holes;
+  const auto read_holes = [&](const std::string& text) {
+    holes.clear();
+    std::istringstream in(text);
+    return read_polygon_json(in, "p.json", &holes);
+  };
+  read_holes(with_hole);
+  CHECK(holes.size() == 1);
+  CHECK_THAT(test::format_error_message([&] {
+               read_holes(R"({"version": 1, "polygon": [[0, 0], [9, 0], [0, 9]],
+                             "holes": [[[1, 1], [2, 1], [1, 2]]]})");
+             }),
+             Catch::Contains("holes: holes need \"version\": 2"));
+  CHECK_THAT(test::format_error_message([&] {
+               read_holes(R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": [[[1, 1], [2, "x"]]]})");
+             }),
+             Catch::Contains("holes[0][1][1]"));
+  CHECK_THAT(test::format_error_message([&] {
+               read_holes(R"({"version": 3, "polygon": [[0, 0], [9, 0], [0, 9]]})");
+             }),
+             Catch::Contains("this build reads version 1 to 2"));
+  read_holes(R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": []})");
+  CHECK(holes.empty());
 }

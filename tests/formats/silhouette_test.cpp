@@ -234,3 +234,52 @@ TEST_CASE("read_polygon: every kimia99 silhouette gives a clean polygon") {
   }
   CHECK(count == 99);
 }
+
+TEST_CASE("trace_silhouette: a frame keeps its hole, clockwise, pixel centres around it") {
+  GreyImage image = blank(40, 30);
+  fill_rect(image, 5, 5, 34, 24);
+  fill_rect(image, 12, 10, 25, 19, 0);  // the hole
+  std::vector<Points2> holes;
+  std::vector<std::string> notes;
+  const Points2 P = trace_silhouette(image, {}, "frame.png", &holes, &notes);
+  check_clean(P, image);
+  CHECK(notes.empty());
+  REQUIRE(holes.size() == 1);
+  const Points2& H = holes[0];
+  CHECK(signed_area2(H) < 0);
+  CHECK(H.rows() == 4);  // the hole's rim: pixels 11..26 by 9..20
+  CHECK(H.col(0).minCoeff() == 11);
+  CHECK(H.col(0).maxCoeff() == 26);
+  CHECK(H.col(1).minCoeff() == 9);
+  CHECK(H.col(1).maxCoeff() == 20);
+  for (Eigen::Index i = 1; i < H.rows(); ++i) {  // starts at the top-most, then left-most vertex
+    CHECK((H(0, 1) < H(i, 1) || (H(0, 1) == H(i, 1) && H(0, 0) < H(i, 0))));
+  }
+  CHECK(trace_silhouette(image, {}, "frame.png") == P);  // without `holes`: the filled shape
+}
+
+TEST_CASE("trace_silhouette: small holes and extra parts are ignored and named, never silently") {
+  GreyImage image = blank(60, 40);
+  fill_rect(image, 5, 5, 34, 34);
+  fill_rect(image, 10, 10, 10, 10, 0);  // a 1-pixel hole: its 4 neighbours enclose 2 px^2 < 8
+  fill_rect(image, 20, 20, 27, 27, 0);  // a hole kept
+  fill_rect(image, 45, 5, 54, 14);      // a second part, 10 x 10 pixels
+  fill_rect(image, 50, 30, 50, 30);     // a 1-pixel part
+  std::vector<Points2> holes;
+  std::vector<std::string> notes;
+  trace_silhouette(image, {}, "x.png", &holes, &notes);
+  CHECK(holes.size() == 1);
+  REQUIRE(notes.size() == 3);
+  std::sort(notes.begin(), notes.end());
+  CHECK(notes[0] == "ignored a hole of 2.0 px^2 at (10, 9) (below the minimum area of 8.0 px^2)");
+  CHECK(notes[1] == "ignored a part of 0.0 px^2 at (50, 30) (below the minimum area of 8.0 px^2)");
+  CHECK(notes[2] == "ignored a part of 81.0 px^2 at (45, 5) (only the largest part is kept: several "
+                    "parts are not supported yet)");
+  SilhouetteOptions keep_all;
+  keep_all.min_area = 0.0;
+  holes.clear();
+  notes.clear();
+  trace_silhouette(image, keep_all, "x.png", &holes, &notes);
+  CHECK(holes.size() == 2);
+  CHECK(notes.size() == 2);  // the parts
+}
