@@ -3,7 +3,8 @@
 """Draws the project's own silhouettes into testdata/silhouettes/ (standard library only).
 
 White shape on black, like the Kimia database: human.png and airplane.png (128x128, the demo pair),
-blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests). Also colour textures in the
+blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests), ring.png and frame.png
+(64x64, shapes with one hole each, for the CLI tests of holes). Also colour textures in the
 same pixel frame as the demo pair, human_texture.png and airplane_texture.png (RGB, 128x128), which
 morph-render maps onto the morph. With --batch DIR it writes instead the small silhouette folder
 of the batch workflow test (workflow/Snakefile) into DIR.
@@ -75,6 +76,19 @@ def blob(x, y):
 
 def cross(x, y):
     return abs(x - 15.5) <= 4 and 3 <= y <= 28 or abs(y - 15.5) <= 4 and 3 <= x <= 28
+
+
+def ring(x, y):
+    """An annulus (one hole), a one-pixel speck of a hole in it and a 2x2 speck of a second part:
+    the CLI tests check that the specks are ignored and named on stderr."""
+    r2 = (x - 32) ** 2 + (y - 32) ** 2
+    speck_hole = 31 < x < 32 and 50 < y < 51
+    return (14 ** 2 <= r2 <= 27 ** 2 and not speck_hole) or (2 < x < 4 and 2 < y < 4)
+
+
+def frame(x, y):
+    """A square frame (one square hole), off-centre so that the two holes differ in place."""
+    return 6 <= x <= 56 and 8 <= y <= 58 and not (26 <= x <= 44 and 22 <= y <= 40)
 
 
 def human_colour(x, y):
@@ -149,6 +163,8 @@ def main():
     write_png(os.path.join(out, "airplane.png"), raster(airplane, 128))
     write_png(os.path.join(out, "human_texture.png"), colour_raster(human_colour, 128), 2)
     write_png(os.path.join(out, "airplane_texture.png"), colour_raster(airplane_colour, 128), 2)
+    write_png(os.path.join(out, "ring.png"), raster(ring, 64))
+    write_png(os.path.join(out, "frame.png"), raster(frame, 64))
     write_plain_pgm(os.path.join(out, "blob.pgm"), raster(blob, 32))
     write_plain_pgm(os.path.join(out, "cross.pgm"), raster(cross, 32))
     return 0

@@ -2,6 +2,7 @@
 // cli-check: the reader side of the CLI tests (tests/cli/run_tool.cmake). Exit 0 when the file
 // is what the test expects, 1 with one line on stderr otherwise.
 //   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
+//                       [--holes H]              (exactly H holes; default any)
 //   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text; !KEY:
 //                                            the key must be absent)
 //   cli-check obj FILE --mesh MESH.json [--side source|target]
@@ -80,8 +81,12 @@ morphkit::CompatibleMesh read_valid_mesh(const std::string& file) {
 }
 
 void check_mesh(const std::string& file, int input_vertices, const std::string& source,
-                const std::string& target, int min_steiner) {
+                const std::string& target, int min_steiner, int holes) {
   const morphkit::CompatibleMesh mesh = read_valid_mesh(file);
+  if (holes >= 0) {
+    expect(static_cast<int>(mesh.holes.size()) == holes,
+           std::to_string(mesh.holes.size()) + " holes, expected " + std::to_string(holes));
+  }
   if (input_vertices >= 0) {
     expect(mesh.num_input_vertices == input_vertices,
            "num_input_vertices is " + std::to_string(mesh.num_input_vertices) + ", expected " +
@@ -200,7 +205,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string file, source, target;
   std::string mesh_file, side = "source";
-  int input_vertices = -1, min_steiner = 0;
+  int input_vertices = -1, min_steiner = 0, holes = -1;
   std::vector<std::string> keys;
   CLI::App* mesh = app.add_subcommand("mesh", "A compatible-mesh JSON that must be valid");
   mesh->add_option("FILE", file)->required();
@@ -208,6 +213,7 @@ int main(int argc, char** argv) {
   mesh->add_option("--source", source, "polygon JSON equal to the first source rows");
   mesh->add_option("--target", target, "polygon JSON equal to the first target rows");
   mesh->add_option("--min-steiner", min_steiner);
+  mesh->add_option("--holes", holes, "the mesh must have exactly this many holes");
   CLI::App* report = app.add_subcommand("report", "A report JSON with the given keys");
   report->add_option("FILE", file)->required();
   report->add_option("KEYS", keys);
@@ -239,7 +245,7 @@ int main(int argc, char** argv) {
   gp_model->add_option("--same-as", other, "a model file holding the same model");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner);
+    if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner, holes);
     if (report->parsed()) check_report(file, keys);
     if (obj->parsed()) check_obj(file, mesh_file, side);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);

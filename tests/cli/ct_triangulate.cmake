@@ -140,3 +140,50 @@ cli_test(${ct} "-o naming a folder is refused" RC 4
   ARGS ${P}/square.json ${P}/quad.json -o @OUT@ STDERR_REGEX "folder")
 cli_test(${ct} "usage: anchors and source both from stdin" RC 2
   ARGS - ${P}/quad.json --anchors - STDERR_REGEX "stdin")
+
+# --- shapes with holes (docs/formats.md, polygon JSON version 2; compatible mesh version 2)
+cli_test(${ct} "holes: a frame against a ring, one hole each"
+  ARGS ${P}/frame_hole.json ${P}/ring_hole.json --check -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/mesh.json --holes 1 --source ${P}/frame_hole.json
+  CHECK2 report @OUT@/report.json holes=1 stats.straight_cuts stats.link_cuts stats.cut_steiner)
+cli_test(${ct} "holes: two holes each, vertex counts differing"
+  ARGS ${P}/two_holes_a.json ${P}/two_holes_b.json -o @OUT@/mesh.json --obj @OUT@/m
+  FILES @OUT@/m_source.obj @OUT@/m_target.obj
+  CHECK1 mesh @OUT@/mesh.json --holes 2
+  CHECK2 obj @OUT@/m_source.obj --mesh @OUT@/mesh.json)
+cli_test(${ct} "holes: -v prints which hole goes with which"
+  ARGS ${P}/two_holes_a.json ${P}/two_holes_b.json -v -o @OUT@/mesh.json
+  STDERR any STDERR_REGEX "holes: source hole 0 -> target hole 0 .*source hole 1 -> target hole 1")
+cli_test(${ct} "holes: silhouettes keep their holes, specks named on stderr"
+  ARGS ${S}/ring.png ${S}/frame.png -o @OUT@/mesh.json
+  STDERR any
+  STDERR_REGEX "warning: .*ring\\.png: ignored a part of 1\\.0 px\\^2 .*\n.*warning: .*ring\\.png: ignored a hole of 2\\.0 px\\^2"
+  CHECK1 mesh @OUT@/mesh.json --holes 1)
+cli_test(${ct} "holes: --min-area 0 keeps the speck hole, so the counts differ" RC 3 OUT_EMPTY
+  ARGS ${S}/ring.png ${S}/frame.png --min-area 0 -o @OUT@/mesh.json
+  STDERR any STDERR_REGEX "error: .*ring\\.png has 2 holes but .*frame\\.png has 1 hole")
+cli_test(${ct} "holes: mismatched topology names both counts" RC 3 OUT_EMPTY
+  ARGS ${P}/frame_hole.json ${P}/square.json -o @OUT@/mesh.json --report @OUT@/report.json
+  STDERR_REGEX "frame_hole\\.json has 1 hole but .*square\\.json has 0 holes")
+foreach(bad "hole_outside:hole 0 is outside the outer loop"
+            "hole_crossing:hole 0 crosses the outer loop at"
+            "hole_touching:hole 0 touches the outer loop at"
+            "holes_crossing:holes 0 and 1 cross at")
+  string(REPLACE ":" ";" parts "${bad}")
+  list(GET parts 0 file)
+  list(GET parts 1 message)
+  cli_test(${ct} "holes: bad source: ${file}" RC 3 OUT_EMPTY
+    ARGS ${B}/${file}.json ${P}/frame_hole.json -o @OUT@/mesh.json
+    STDERR_REGEX "${file}\\.json: ${message}")
+endforeach()
+
+# --- the tools after ct-triangulate refuse a mesh with holes rather than corrupt it (issue 22)
+cli_test(ct-refine "holes: refused, not supported yet" RC 3 OUT_EMPTY
+  ARGS ${B}/mesh_with_hole.json -o @OUT@/refined.json
+  STDERR_REGEX "mesh_with_hole\\.json: the mesh has 1 hole: holes are not supported by ct-refine yet")
+cli_test(ct-eval "holes: refused, not supported yet" RC 3 OUT_EMPTY
+  ARGS ${B}/mesh_with_hole.json -o @OUT@/eval.json
+  STDERR_REGEX "holes are not supported by ct-eval yet")
+cli_test(arap-interp "holes: refused, not supported yet" RC 3 OUT_EMPTY
+  ARGS ${B}/mesh_with_hole.json -o @OUT@/frames.json
+  STDERR_REGEX "holes are not supported by arap-interp yet")

@@ -57,6 +57,12 @@ void add_args(CLI::App& app, Args& a) {
       ->type_name("T")
       ->check(CLI::Range(0, 255))
       ->capture_default_str();
+  app.add_option("--min-area", a.silhouette.min_area,
+                 "Silhouettes: holes and extra parts enclosing fewer square pixels are ignored "
+                 "(each one named in a warning)")
+      ->type_name("PX2")
+      ->check(CLI::Range(0.0, 1.0e12))
+      ->capture_default_str();
   app.add_option("--optimal-max", a.triangulation.optimal_max_vertices,
                  "Sub-polygon pairs up to this many vertices get the best Steiner-free "
                  "triangulation when one exists (0: the thesis's greedy splits alone)")

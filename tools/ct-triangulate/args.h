@@ -22,7 +22,7 @@ struct Args {
   std::string anchors;       ///< --anchors: anchor pairs JSON; "" uses no anchors
   int vertices = 0;  ///< --vertices: resample both to N; 0 keeps equal counts or uses the max
   std::string match = "features";  ///< --match: "features" or "arclength" (resampled pairs)
-  SilhouetteOptions silhouette;    ///< --simplify, --threshold (defaults documented there)
+  SilhouetteOptions silhouette;    ///< --simplify, --threshold, --min-area (defaults there)
   CompatibleTriangulationOptions triangulation;  ///< --optimal-max, --max-steiner (defaults there)
   bool check = false;  ///< --check: also check the mesh as re-read from its JSON text
   int verbosity = 0;   ///< -v count

@@ -6,11 +6,8 @@
 #include <string>
 
 #include "core/errors.h"
-#include "core/geometry/validate_polygon.h"
-#include "core/triangulation/compatible_triangulation.h"
-#include "core/triangulation/correspondence.h"
+#include "core/triangulation/compatible_triangulation_with_holes.h"
 #include "core/triangulation/mesh_quality.h"
-#include "formats/json_anchors.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
 #include "formats/obj.h"
@@ -24,37 +21,16 @@
 #include "tools/common/warn_degenerate_triangles.h"
 #include "tools/common/run_tool.h"
 #include "tools/ct-triangulate/args.h"
+#include "tools/ct-triangulate/shape_pair.h"
 
 namespace morphkit::tools::ct_triangulate {
 namespace {
 
 constexpr const char* kTool = "ct-triangulate";
 
-Correspondence correspond(const Points2& P, const Points2& Q, const Args& a) {
-  const int n = a.vertices > 0 ? a.vertices : static_cast<int>(std::max(P.rows(), Q.rows()));
-  if (!a.anchors.empty()) {
-    const std::vector<AnchorPair> anchors = read_anchors(a.anchors, P, Q);
-    return with_input_context(a.anchors, [&] { return resample_with_anchors(P, Q, anchors, n); });
-  }
-  if (P.rows() != Q.rows() || a.vertices > 0) {
-    return with_input_context(
-        a.source + " -> " + a.target,
-        [&] {
-          return a.match == "features" ? feature_correspondence(P, Q, n)
-                                       : automatic_correspondence(P, Q, n);
-        },
-        "try a larger --vertices");
-  }
-  if ((signed_area2(P) > 0) != (signed_area2(Q) > 0)) {
-    throw InvalidInput(a.target + ": its orientation is opposite to that of " + a.source +
-                       " (hint: reverse one vertex order, or pass --vertices N to match "
-                       "the boundaries automatically)");
-  }
-  return Correspondence{P, Q, "identity"};
-}
-
 Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh& mesh,
-                   const CompatibleTriangulationStats& stats, double seconds) {
+                   const CompatibleTriangulationStats& stats, const CompatibleCutStats& cuts,
+                   double seconds) {
   Report r;
   r.set("tool", kTool);
   r.set("source.file", a.source);
@@ -71,6 +47,12 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
   r.set("stats.overlay_leaves", stats.overlay_leaves);
   r.set("stats.link_path_steiner", stats.link_path_steiner);
   r.set("stats.interior_steiner", stats.interior_steiner);
+  if (!mesh.holes.empty()) {  // only with holes, so that reports on simple shapes stay as they were
+    r.set("holes", static_cast<int>(mesh.holes.size()));
+    r.set("stats.straight_cuts", cuts.straight_cuts);
+    r.set("stats.link_cuts", cuts.link_cuts);
+    r.set("stats.cut_steiner", cuts.cut_steiner);
+  }
   r.set("seconds", seconds);  // wall time: the one non-deterministic field, never in the mesh JSON
   return r;
 }
@@ -81,27 +63,30 @@ std::string obj_path(const std::string& prefix, const char* which) {
 
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
-  const auto read = [&](const std::string& file) {
-    PolygonInput in = read_polygon(file, a.silhouette);
-    validate_polygon(in.polygon, file);
-    return in;
-  };
-  const PolygonInput src = read(a.source), tgt = read(a.target);
+  const ShapePair shapes = read_shape_pair(a, log);
+  const PolygonInput &src = shapes.source, &tgt = shapes.target;
   log.info("read " + std::to_string(src.polygon.rows()) + " and " +
-           std::to_string(tgt.polygon.rows()) + " vertices (" + src.kind + ", " + tgt.kind + ")");
-
-  const Correspondence c = correspond(src.polygon, tgt.polygon, a);
+           std::to_string(tgt.polygon.rows()) + " vertices (" + src.kind + ", " + tgt.kind + "), " +
+           std::to_string(src.holes.size()) + " and " + std::to_string(tgt.holes.size()) + " holes");
+  const Correspondence& c = shapes.outer;
   const std::string n = std::to_string(c.source.rows());
   log.info("correspondence: " + c.method + ", " + n + " vertices" +
            (c.target_reversed ? ", target reversed" : "") +
            (c.method == "automatic" ? ", target shift " + std::to_string(c.target_shift) : ""));
+  for (const std::string& line : shapes.hole_lines) log.info("holes: " + line);
 
   CompatibleTriangulationOptions options = a.triangulation;
   CompatibleTriangulationStats stats;
+  CompatibleCutStats cuts;
   ProgressBar bar(log, "triangulating");
   options.progress = bar.callback();
   const auto start = std::chrono::steady_clock::now();
-  const CompatibleMesh mesh = compatible_triangulation(c.source, c.target, options, &stats);
+  const CompatibleMesh mesh =
+      shapes.P.holes.empty()
+          ? compatible_triangulation(c.source, c.target, options, &stats)
+          : with_input_context(a.source + " -> " + a.target, [&] {
+              return compatible_triangulation_with_holes(shapes.P, shapes.Q, options, &stats, &cuts);
+            });
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   bar.finish();
 
@@ -115,7 +100,7 @@ int run(const Args& a) {
   std::ostringstream json;
   write_compatible_mesh_json(json, mesh, provenance);
   if (a.check) require_valid_mesh(mesh, json.str());
-  const Report report = make_report(a, c, mesh, stats, seconds.count());
+  const Report report = make_report(a, c, mesh, stats, cuts, seconds.count());
   warn_degenerate_triangles(log, mesh_quality(mesh));
   log.info("valid mesh: " + std::to_string(mesh.source.rows()) + " vertices, " +
            std::to_string(mesh.triangles.rows()) + " triangles");
@@ -148,6 +133,6 @@ int main(int argc, char** argv) {
   using namespace morphkit::tools::ct_triangulate;
   Args args;
   return morphkit::tools::run_tool(
-      kTool, "Compatible triangulation of two simple polygons or silhouettes", argc, argv,
+      kTool, "Compatible triangulation of two shapes (polygons with holes, or silhouettes)", argc, argv,
       [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
 }
