@@ -125,8 +125,6 @@ Triangles cdt_domain(const Points2& V, const std::vector<std::vector<int>>& loop
   } catch (const std::exception&) {
     throw InvalidInput("cdt_domain: constraints intersect");
   }
-  if (static_cast<int>(cdt.number_of_vertices()) != n)
-    throw InvalidInput("cdt_domain: a constraint passes through a point");
   mark_domains(cdt, [&](const Cdt::Edge& e) {
     const int a = e.first->vertex(Cdt::cw(e.second))->info();
     const int b = e.first->vertex(Cdt::ccw(e.second))->info();

@@ -24,8 +24,8 @@ Triangles cdt_polygon(const Points2& V);
 /// @param[in] segments  further constraint edges (index pairs), which do not bound the domain.
 /// @return counter-clockwise triangles over the rows of V covering the domain, no new vertex;
 ///   every loop edge and segment is an edge of the triangulation.
-/// @throws InvalidInput if two constraints intersect other than at a shared end point, or a
-///   constraint passes through a point.
+/// @throws InvalidInput if two constraints cross (a constraint through a point is split there;
+///   callers that need it must not pass one).
 Triangles cdt_domain(const Points2& V, const std::vector<std::vector<int>>& loops,
                      const std::vector<std::array<int, 2>>& segments);
 

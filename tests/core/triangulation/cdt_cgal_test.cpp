@@ -155,5 +155,6 @@ TEST_CASE("cdt_domain: a square with a hole and a constraint segment") {
   }
   CHECK(area2 == Approx(2 * (100 - 4)));
   CHECK(has_cut_edge);
-  CHECK_THROWS_AS(morphkit::cdt_domain(V, loops, {{{0, 6}}}), morphkit::InvalidInput);  // crosses the hole
+  // (0, 0)-(4, 6) and (0, 10)-(4, 4) cross at (10/3, 5).
+  CHECK_THROWS_AS(morphkit::cdt_domain(V, loops, {{{0, 5}}, {{3, 4}}}), morphkit::InvalidInput);
 }
