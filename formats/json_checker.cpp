@@ -114,8 +114,7 @@ std::string JsonChecker::string(const Json& v, const std::string& path) const {
 int JsonChecker::version(const Json& root, bool required, int supported) const {
   const Json* v = required ? &member(root, "", "version") : optional_member(root, "version");
   if (!v) return 1;
-  if (!v->is_number_integer() || v->get<std::int64_t>() < 1 ||
-      v->get<std::int64_t>() > supported) {
+  if (!v->is_number_integer() || v->get<std::int64_t>() < 1 || v->get<std::int64_t>() > supported) {
     fail("version", "unsupported version " + v->dump() + " (this build reads version " +
                         (supported == 1 ? std::string("1") : "1 to " + std::to_string(supported)) +
                         ")");

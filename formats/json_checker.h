@@ -4,9 +4,9 @@
 /// Internal to formats/json_*.cpp: parsing and checked access to nlohmann::json values, every
 /// failure a FormatError naming the file and the JSON path ("source.vertices[3][1]").
 /// Not for use outside formats/ (nlohmann is a private dependency of morphkit::formats).
-#include <nlohmann/json.hpp>
 #include <cstddef>
 #include <istream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/geometry/polygon.h"

@@ -69,7 +69,9 @@ void write_side(std::ostream& out, const char* key, const Points2& V, const std:
 void write_loop(std::ostream& out, const std::vector<int>& loop, const char* indent) {
   out << "[";
   for (std::size_t i = 0; i < loop.size(); ++i) {
-    out << (i == 0 ? "\n" : i % kIndicesPerLine == 0 ? ",\n" : ", ")
+    out << (i == 0                     ? "\n"
+            : i % kIndicesPerLine == 0 ? ",\n"
+                                       : ", ")
         << (i % kIndicesPerLine == 0 ? std::string(indent) + "  " : std::string()) << loop[i];
   }
   out << (loop.empty() ? std::string("]") : "\n" + std::string(indent) + "]");

@@ -33,6 +33,7 @@ Points2 read_polygon_json(std::istream& in, const std::string& name,
 /// without holes (the format of every earlier file), "version": 2 with a "holes" array.
 /// @param P  #P by 2, finite; holes: each #H_k by 2, finite.
 /// @throws InvalidInput for a non-finite coordinate.
-void write_polygon_json(std::ostream& out, const Points2& P, const std::vector<Points2>& holes = {});
+void write_polygon_json(std::ostream& out, const Points2& P,
+                        const std::vector<Points2>& holes = {});
 
 }  // namespace morphkit

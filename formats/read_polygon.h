@@ -23,9 +23,9 @@ struct SilhouetteOptions {
 
 /// A polygon read from a file, with where it came from.
 struct PolygonInput {
-  Points2 polygon;       ///< #P by 2, in the file's order (JSON), or for images in the pixel
-                         ///< frame (x right, y down, pixel centres at integers, origin at the
-                         ///< top-left pixel's centre) with signed_area2() > 0 on those numbers
+  Points2 polygon;  ///< #P by 2, in the file's order (JSON), or for images in the pixel
+                    ///< frame (x right, y down, pixel centres at integers, origin at the
+                    ///< top-left pixel's centre) with signed_area2() > 0 on those numbers
   std::vector<Points2> holes;  ///< one loop per hole: JSON in file order; images clockwise in
                                ///< the raw numbers (opposite to `polygon`), sorted by top-most
                                ///< then left-most vertex, each starting there

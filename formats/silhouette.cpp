@@ -5,13 +5,13 @@
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
-#include <limits>
 #include <iomanip>
+#include <limits>
 #include <locale>
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <string>
-#include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
@@ -255,9 +255,8 @@ std::string area_text(double area) {
 }
 
 std::string where(const Contour& c) {
-  const auto top_left = std::min_element(c.begin(), c.end(), [](auto& a, auto& b) {
-    return a.y != b.y ? a.y < b.y : a.x < b.x;
-  });
+  const auto top_left = std::min_element(
+      c.begin(), c.end(), [](auto& a, auto& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
   return "(" + std::to_string(top_left->x) + ", " + std::to_string(top_left->y) + ")";
 }
 
@@ -278,8 +277,7 @@ std::vector<Contour> traced_holes(const cv::Mat& padded, double min_area,
     }
   }
   if (top.empty()) return {};
-  const int chosen =
-      top_index[static_cast<std::size_t>(&largest_contour(top) - top.data())];
+  const int chosen = top_index[static_cast<std::size_t>(&largest_contour(top) - top.data())];
   const auto note = [&](const std::string& line) {
     if (notes) notes->push_back(line);
   };

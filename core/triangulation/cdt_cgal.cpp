@@ -7,13 +7,13 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <list>
 #include <set>
 #include <stdexcept>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -26,7 +26,8 @@ using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
 using FaceInfoBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;
 using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, FaceInfoBase>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+using Cdt =
+    CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
 
 // Marks each face with its nesting depth: 0 outside, 1 inside the polygon (odd = inside). Only
 // constrained edges for which `bounds` is true separate depths.
@@ -60,12 +61,9 @@ void mark_domains(Cdt& cdt, const Bounds& bounds) {
   }
 }
 
-}  // namespace
-
-Triangles cdt_polygon(const Points2& V) {
+// Inserts the rows of V, each vertex's info its row. @throws InvalidInput for a repeated point.
+std::vector<Cdt::Vertex_handle> insert_points(Cdt& cdt, const Points2& V, const char* who) {
   const int n = static_cast<int>(V.rows());
-  if (n < 3) throw InvalidInput("cdt_polygon: polygon has fewer than 3 vertices");
-  Cdt cdt;
   std::vector<Cdt::Vertex_handle> handles(n);
   for (int i = 0; i < n; ++i) {
     handles[i] = cdt.insert(Kernel::Point_2(V(i, 0), V(i, 1)));
@@ -73,8 +71,18 @@ Triangles cdt_polygon(const Points2& V) {
   }
   for (int i = 0; i < n; ++i) {
     if (handles[i]->info() != i)
-      throw InvalidInput("cdt_polygon: repeated vertex " + std::to_string(i));
+      throw InvalidInput(std::string(who) + ": repeated vertex " + std::to_string(i));
   }
+  return handles;
+}
+
+}  // namespace
+
+Triangles cdt_polygon(const Points2& V) {
+  const int n = static_cast<int>(V.rows());
+  if (n < 3) throw InvalidInput("cdt_polygon: polygon has fewer than 3 vertices");
+  Cdt cdt;
+  const std::vector<Cdt::Vertex_handle> handles = insert_points(cdt, V, "cdt_polygon");
   try {
     for (int i = 0; i < n; ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % n]);
   } catch (const std::exception&) {
@@ -98,17 +106,8 @@ Triangles cdt_polygon(const Points2& V) {
 
 Triangles cdt_domain(const Points2& V, const std::vector<std::vector<int>>& loops,
                      const std::vector<std::array<int, 2>>& segments) {
-  const int n = static_cast<int>(V.rows());
   Cdt cdt;
-  std::vector<Cdt::Vertex_handle> handles(n);
-  for (int i = 0; i < n; ++i) {
-    handles[i] = cdt.insert(Kernel::Point_2(V(i, 0), V(i, 1)));
-    handles[i]->info() = i;
-  }
-  for (int i = 0; i < n; ++i) {
-    if (handles[i]->info() != i)
-      throw InvalidInput("cdt_domain: repeated point " + std::to_string(i));
-  }
+  const std::vector<Cdt::Vertex_handle> handles = insert_points(cdt, V, "cdt_domain");
   std::set<std::pair<int, int>> loop_edges;
   const auto key = [](int a, int b) { return std::pair{std::min(a, b), std::max(a, b)}; };
   try {

@@ -180,9 +180,9 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
                 "disconnected piece");
   }
   if (static_cast<int>(loops.size()) != 1 + num_holes) {
-    return fail("the triangles have " + to_string(loops.size()) + " boundary loops, but the mesh lists " +
-                to_string(1 + num_holes) + " (the outer boundary and " + to_string(num_holes) +
-                " holes)");
+    return fail("the triangles have " + to_string(loops.size()) +
+                " boundary loops, but the mesh lists " + to_string(1 + num_holes) +
+                " (the outer boundary and " + to_string(num_holes) + " holes)");
   }
   const int euler = nv - num_edges + nf;
   if (euler != 1 - num_holes) {
@@ -255,7 +255,8 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
   // overlap, drawn by depth.
   const auto positions = [](const Points2& V, const std::vector<int>& ref) {
     Points2 poly(static_cast<Eigen::Index>(ref.size()), 2);
-    for (std::size_t k = 0; k < ref.size(); ++k) poly.row(static_cast<Eigen::Index>(k)) = V.row(ref[k]);
+    for (std::size_t k = 0; k < ref.size(); ++k)
+      poly.row(static_cast<Eigen::Index>(k)) = V.row(ref[k]);
     return poly;
   };
   for (const Points2* V : {&S, &T}) {

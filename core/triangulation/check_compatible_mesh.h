@@ -24,11 +24,11 @@ struct MeshValidity {
 /// loop is kept, in order (for clockwise input, `mesh.boundary` is the reverse of the triangles'
 /// counter-clockwise loop); and the boundary a simple polygon in each mesh (validate_polygon()),
 /// with holes also every hole simple, inside the boundary, no two loops touching
-/// (polygon_with_holes_problem()), which with positive triangles makes each mesh an embedding. The one exception: a source
-/// with a per-triangle depth (mesh.layers) may overlap itself, so its loop need not be simple.
-/// The layers, when present, must have one entry per triangle (check_triangle_layers()).
-/// Never throws on a malformed mesh: it reports the first problem, one line, naming the triangle,
-/// edge or vertex and the mesh ("source"/"target") concerned.
+/// (polygon_with_holes_problem()), which with positive triangles makes each mesh an embedding. The
+/// one exception: a source with a per-triangle depth (mesh.layers) may overlap itself, so its loop
+/// need not be simple. The layers, when present, must have one entry per triangle
+/// (check_triangle_layers()). Never throws on a malformed mesh: it reports the first problem, one
+/// line, naming the triangle, edge or vertex and the mesh ("source"/"target") concerned.
 MeshValidity check_compatible_mesh(const CompatibleMesh& mesh);
 
 }  // namespace morphkit

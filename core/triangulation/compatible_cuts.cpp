@@ -41,7 +41,8 @@ Points2 with_bends(const Vec2& a, const Points2& bends, const Vec2& b, int m) {
   while (static_cast<int>(p.size()) - 2 < m) {
     std::size_t longest = 0;
     for (std::size_t k = 1; k + 1 < p.size(); ++k) {
-      if ((p[k + 1] - p[k]).squaredNorm() > (p[longest + 1] - p[longest]).squaredNorm()) longest = k;
+      if ((p[k + 1] - p[k]).squaredNorm() > (p[longest + 1] - p[longest]).squaredNorm())
+        longest = k;
     }
     p.insert(p.begin() + static_cast<long>(longest) + 1, 0.5 * (p[longest] + p[longest + 1]));
   }
@@ -92,14 +93,16 @@ public:
       double best_cost = 0.0;
       for (int h = 1; h < num_loops; ++h) {
         if (joined[h]) continue;
-        const auto c = candidates(h, [&](int l) { return joined[l] != 0; }, -1);
+        const auto c = candidates(
+            h, [&](int l) { return joined[l] != 0; }, -1);
         if (!c.empty() && (best < 0 || std::get<0>(c[0]) < best_cost)) {
           best = h;
           best_cost = std::get<0>(c[0]);
         }
       }
       if (best < 0) throw SolverError("compatible_cuts: no free vertex to join a hole to");
-      const CompatibleCut& cut = make_cut(best, [&](int l) { return joined[l] != 0; }, -1);
+      const CompatibleCut& cut = make_cut(
+          best, [&](int l) { return joined[l] != 0; }, -1);
       parent[best] = loop_of_[cut.b];
       first_a[best] = cut.a;
       joined[best] = 1;
@@ -110,7 +113,8 @@ public:
       for (int l = 0; l < num_loops; ++l) {
         for (int u = l; u >= 0 && !below[l]; u = parent[u]) below[l] = u == h;
       }
-      make_cut(h, [&](int l) { return below[l] == 0; }, first_a[h]);
+      make_cut(
+          h, [&](int l) { return below[l] == 0; }, first_a[h]);
     }
     if (stats) *stats = stats_;
     return cuts_;

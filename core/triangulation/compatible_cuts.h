@@ -9,10 +9,10 @@ namespace morphkit {
 /// One cut of compatible_cuts(): a path from a hole vertex to a vertex of another loop, drawn in
 /// both shapes with the same number of bends (Steiner points).
 struct CompatibleCut {
-  int a = 0;             ///< input vertex on a hole (numbering of compatible_cuts())
-  int b = 0;             ///< input vertex on another loop (the outer loop or another hole)
-  Points2 source_path;   ///< #m by 2 bends from a to b in the source, m >= 0
-  Points2 target_path;   ///< #m by 2 bends from a to b in the target
+  int a = 0;            ///< input vertex on a hole (numbering of compatible_cuts())
+  int b = 0;            ///< input vertex on another loop (the outer loop or another hole)
+  Points2 source_path;  ///< #m by 2 bends from a to b in the source, m >= 0
+  Points2 target_path;  ///< #m by 2 bends from a to b in the target
 };
 
 /// What compatible_cuts() did, for reports.

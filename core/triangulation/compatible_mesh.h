@@ -25,7 +25,7 @@ struct CompatibleMesh {
   Points2 source;              ///< #V by 2 source vertex positions
   Points2 target;              ///< #V by 2 target vertex positions
   Triangles triangles;         ///< #F by 3, counter-clockwise in both meshes
-  std::vector<int> boundary;   ///< outer boundary loop, in input order (boundary Steiner points between)
+  std::vector<int> boundary;   ///< outer loop, in input order (boundary Steiner points between)
   /// one loop per hole, in input order, in the same indexing as `boundary`; empty for a disk
   std::vector<std::vector<int>> holes;
   int num_input_vertices = 0;  ///< N: vertices that came from the input polygons

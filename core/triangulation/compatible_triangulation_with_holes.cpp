@@ -217,8 +217,8 @@ CompatibleMesh compatible_triangulation_with_holes(const PolygonWithHoles& P,
       T.emplace_back(part.target(v, 0), part.target(v, 1));
     }
     for (Eigen::Index f = 0; f < part.triangles.rows(); ++f) {
-      triangles.push_back({id[part.triangles(f, 0)], id[part.triangles(f, 1)],
-                           id[part.triangles(f, 2)]});
+      triangles.push_back(
+          {id[part.triangles(f, 0)], id[part.triangles(f, 1)], id[part.triangles(f, 2)]});
     }
   }
   mesh.source.resize(static_cast<Eigen::Index>(S.size()), 2);

@@ -21,10 +21,9 @@ namespace morphkit {
 ///   numbers of holes or of vertices of a loop differ ("source has 2 holes, target has 1"), or a
 ///   loop's orientations differ. @throws SolverError as compatible_cuts() and
 ///   compatible_triangulation() do.
-CompatibleMesh compatible_triangulation_with_holes(const PolygonWithHoles& P,
-                                                   const PolygonWithHoles& Q,
-                                                   const CompatibleTriangulationOptions& options = {},
-                                                   CompatibleTriangulationStats* stats = nullptr,
-                                                   CompatibleCutStats* cut_stats = nullptr);
+CompatibleMesh compatible_triangulation_with_holes(
+    const PolygonWithHoles& P, const PolygonWithHoles& Q,
+    const CompatibleTriangulationOptions& options = {},
+    CompatibleTriangulationStats* stats = nullptr, CompatibleCutStats* cut_stats = nullptr);
 
 }  // namespace morphkit

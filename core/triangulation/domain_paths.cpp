@@ -21,8 +21,8 @@ Edge key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 // Triangles crossed by a fewest-triangles dual path from a triangle at a to a triangle at b, not
 // crossing constraints, as the crossed edges in order; nullopt if none.
 std::optional<std::vector<Edge>> dual_path(const Triangles& F, const std::set<Edge>& constrained,
-                                           const std::map<Edge, std::vector<int>>& by_edge,
-                                           int a, int b) {
+                                           const std::map<Edge, std::vector<int>>& by_edge, int a,
+                                           int b) {
   const int nf = static_cast<int>(F.rows());
   const auto has = [&](int f, int v) { return F(f, 0) == v || F(f, 1) == v || F(f, 2) == v; };
   std::vector<int> parent(static_cast<std::size_t>(nf), -2);
@@ -67,8 +67,8 @@ bool simple_polyline(const std::vector<Vec2>& p) {
 }
 
 // Greedy string pulling: from each kept point, advance while the next point is still seen.
-std::optional<std::vector<Vec2>> pulled(const LoopDomain& domain, const std::vector<Vec2>& p,
-                                        int a, int b) {
+std::optional<std::vector<Vec2>> pulled(const LoopDomain& domain, const std::vector<Vec2>& p, int a,
+                                        int b) {
   const int last = static_cast<int>(p.size()) - 1;
   const auto vertex_of = [&](int i) { return i == 0 ? a : i == last ? b : -1; };
   std::vector<Vec2> out{p[0]};

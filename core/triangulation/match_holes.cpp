@@ -48,8 +48,8 @@ std::vector<Eigen::Vector3d> descriptors(const PolygonWithHoles& S) {
 std::vector<int> match_holes(const PolygonWithHoles& P, const PolygonWithHoles& Q) {
   const std::size_t n = P.holes.size();
   if (Q.holes.size() != n) {
-    throw InvalidInput("match_holes: the source has " + std::to_string(n) +
-                       " holes, the target " + std::to_string(Q.holes.size()));
+    throw InvalidInput("match_holes: the source has " + std::to_string(n) + " holes, the target " +
+                       std::to_string(Q.holes.size()));
   }
   const std::vector<Eigen::Vector3d> dp = descriptors(P), dq = descriptors(Q);
   const auto cost = [&](std::size_t i, int j) { return (dp[i] - dq[j]).squaredNorm(); };

@@ -195,7 +195,8 @@ TEST_CASE("compatible-mesh JSON with holes: malformed holes name the JSON path")
   CompatibleMesh mesh = fan_mesh(8, 2);
   mesh.holes = {{5, 3, 1}};
   const std::string text = written(mesh);
-  CHECK_THAT(test::format_error_message([&] { read_text(replaced(text, "\"version\": 2", "\"version\": 1")); }),
+  CHECK_THAT(test::format_error_message(
+                 [&] { read_text(replaced(text, "\"version\": 2", "\"version\": 1")); }),
              Catch::Contains("holes: holes need \"version\": 2"));
   CHECK_THAT(test::format_error_message([&] { read_text(replaced(text, "5, 3, 1", "5, 3")); }),
              Catch::Contains("holes[0]: fewer than 3 vertices"));

@@ -130,13 +130,13 @@ TEST_CASE("polygon JSON with holes: never silently filled, and checked like the 
                              "holes": [[[1, 1], [2, 1], [1, 2]]]})");
              }),
              Catch::Contains("holes: holes need \"version\": 2"));
-  CHECK_THAT(test::format_error_message([&] {
-               read_holes(R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": [[[1, 1], [2, "x"]]]})");
-             }),
-             Catch::Contains("holes[0][1][1]"));
-  CHECK_THAT(test::format_error_message([&] {
-               read_holes(R"({"version": 3, "polygon": [[0, 0], [9, 0], [0, 9]]})");
-             }),
+  CHECK_THAT(
+      test::format_error_message([&] {
+        read_holes(R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": [[[1, 1], [2, "x"]]]})");
+      }),
+      Catch::Contains("holes[0][1][1]"));
+  CHECK_THAT(test::format_error_message(
+                 [&] { read_holes(R"({"version": 3, "polygon": [[0, 0], [9, 0], [0, 9]]})"); }),
              Catch::Contains("this build reads version 1 to 2"));
   read_holes(R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": []})");
   CHECK(holes.empty());

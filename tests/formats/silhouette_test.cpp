@@ -273,8 +273,9 @@ TEST_CASE("trace_silhouette: small holes and extra parts are ignored and named, 
   std::sort(notes.begin(), notes.end());
   CHECK(notes[0] == "ignored a hole of 2.0 px^2 at (10, 9) (below the minimum area of 8.0 px^2)");
   CHECK(notes[1] == "ignored a part of 0.0 px^2 at (50, 30) (below the minimum area of 8.0 px^2)");
-  CHECK(notes[2] == "ignored a part of 81.0 px^2 at (45, 5) (only the largest part is kept: several "
-                    "parts are not supported yet)");
+  CHECK(notes[2] ==
+        "ignored a part of 81.0 px^2 at (45, 5) (only the largest part is kept: several "
+        "parts are not supported yet)");
   SilhouetteOptions keep_all;
   keep_all.min_area = 0.0;
   holes.clear();

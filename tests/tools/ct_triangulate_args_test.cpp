@@ -38,6 +38,7 @@ TEST_CASE("ct-triangulate args: defaults match the library defaults") {
   CHECK(a.vertices == 0);
   CHECK(a.silhouette.simplify_tolerance == morphkit::SilhouetteOptions{}.simplify_tolerance);
   CHECK(a.silhouette.threshold == morphkit::SilhouetteOptions{}.threshold);
+  CHECK(a.silhouette.min_area == morphkit::SilhouetteOptions{}.min_area);
   CHECK_FALSE(a.check);
   CHECK(a.verbosity == 0);
 }
@@ -57,6 +58,12 @@ TEST_CASE("ct-triangulate args: every option binds to its field") {
   CHECK(a.silhouette.threshold == 100);
   CHECK(a.check);
   CHECK(a.verbosity == 2);
+}
+
+TEST_CASE("ct-triangulate args: --min-area binds, negative is a usage error") {
+  CHECK(parse({kSquare, kQuad, "--min-area", "2.5"}).silhouette.min_area == 2.5);
+  CHECK(parse({kSquare, kQuad, "--min-area", "0"}).silhouette.min_area == 0.0);
+  CHECK_THROWS_AS(parse({kSquare, kQuad, "--min-area", "-1"}), CLI::ValidationError);
 }
 
 TEST_CASE("ct-triangulate args: one input may be stdin, not both") {

@@ -22,7 +22,6 @@ struct HoleCorrespondence {
 /// cyclic shift (automatic_correspondence(), which also reverses the target hole if needed).
 /// @throws InvalidInput (naming both files) if the numbers of holes differ.
 HoleCorrespondence correspond_holes(const PolygonWithHoles& P, const PolygonWithHoles& Q,
-                                    const std::string& source_name,
-                                    const std::string& target_name);
+                                    const std::string& source_name, const std::string& target_name);
 
 }  // namespace morphkit::tools::ct_triangulate

@@ -18,8 +18,8 @@
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/require_valid_mesh.h"
-#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/common/run_tool.h"
+#include "tools/common/warn_degenerate_triangles.h"
 #include "tools/ct-triangulate/args.h"
 #include "tools/ct-triangulate/shape_pair.h"
 
@@ -67,7 +67,8 @@ int run(const Args& a) {
   const PolygonInput &src = shapes.source, &tgt = shapes.target;
   log.info("read " + std::to_string(src.polygon.rows()) + " and " +
            std::to_string(tgt.polygon.rows()) + " vertices (" + src.kind + ", " + tgt.kind + "), " +
-           std::to_string(src.holes.size()) + " and " + std::to_string(tgt.holes.size()) + " holes");
+           std::to_string(src.holes.size()) + " and " + std::to_string(tgt.holes.size()) +
+           " holes");
   const Correspondence& c = shapes.outer;
   const std::string n = std::to_string(c.source.rows());
   log.info("correspondence: " + c.method + ", " + n + " vertices" +
@@ -81,12 +82,12 @@ int run(const Args& a) {
   ProgressBar bar(log, "triangulating");
   options.progress = bar.callback();
   const auto start = std::chrono::steady_clock::now();
-  const CompatibleMesh mesh =
-      shapes.P.holes.empty()
-          ? compatible_triangulation(c.source, c.target, options, &stats)
-          : with_input_context(a.source + " -> " + a.target, [&] {
-              return compatible_triangulation_with_holes(shapes.P, shapes.Q, options, &stats, &cuts);
-            });
+  const CompatibleMesh mesh = shapes.P.holes.empty()
+                                  ? compatible_triangulation(c.source, c.target, options, &stats)
+                                  : with_input_context(a.source + " -> " + a.target, [&] {
+                                      return compatible_triangulation_with_holes(
+                                          shapes.P, shapes.Q, options, &stats, &cuts);
+                                    });
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   bar.finish();
 
@@ -133,6 +134,6 @@ int main(int argc, char** argv) {
   using namespace morphkit::tools::ct_triangulate;
   Args args;
   return morphkit::tools::run_tool(
-      kTool, "Compatible triangulation of two shapes (polygons with holes, or silhouettes)", argc, argv,
-      [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+      kTool, "Compatible triangulation of two shapes (polygons with holes, or silhouettes)", argc,
+      argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
 }

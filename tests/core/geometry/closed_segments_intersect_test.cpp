@@ -18,7 +18,8 @@ TEST_CASE("closed_segments_intersect: crossing, touching, overlapping and apart"
   CHECK(closed_segments_intersect(Vec2(0, 0), Vec2(2, 0), Vec2(1, 0), Vec2(3, 0)));  // overlap
   CHECK_FALSE(closed_segments_intersect(Vec2(0, 0), Vec2(2, 0), Vec2(3, 0), Vec2(4, 0)));
   CHECK_FALSE(closed_segments_intersect(Vec2(0, 0), Vec2(2, 0), Vec2(0, 1), Vec2(2, 1)));
-  CHECK_FALSE(closed_segments_intersect(Vec2(0, 0), Vec2(2, 2), Vec2(2, 0), Vec2(1.5, 0.5 + 1e-12)));
+  CHECK_FALSE(
+      closed_segments_intersect(Vec2(0, 0), Vec2(2, 2), Vec2(2, 0), Vec2(1.5, 0.5 + 1e-12)));
 }
 
 }  // namespace

@@ -245,8 +245,9 @@ TEST_CASE("check_compatible_mesh: a mesh with a hole is valid when the hole is l
   INFO(v.problem);
   CHECK(v.ok);
   m.holes[0] = {7, 6, 5, 4};  // the other direction is the same loop: the input order is checked
-  CHECK(contains(check_compatible_mesh(m).problem, "mesh.holes[0] lists the input vertices in "
-                                                   "decreasing order"));
+  CHECK(contains(check_compatible_mesh(m).problem,
+                 "mesh.holes[0] lists the input vertices in "
+                 "decreasing order"));
   m.holes[0] = {5, 6, 7, 4};  // another start
   CHECK(check_compatible_mesh(m).ok);
 }

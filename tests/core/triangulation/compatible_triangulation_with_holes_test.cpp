@@ -16,9 +16,9 @@
 namespace {
 
 using morphkit::check_compatible_mesh;
+using morphkit::compatible_triangulation_with_holes;
 using morphkit::CompatibleCutStats;
 using morphkit::CompatibleMesh;
-using morphkit::compatible_triangulation_with_holes;
 using morphkit::InvalidInput;
 using morphkit::Points2;
 using morphkit::PolygonWithHoles;
