@@ -3,12 +3,14 @@
 # Evaluates ct-triangulate on shapes with holes (issue 22): seeded random pairs of polygons with
 # 1 to 3 holes (holes near each other and near the outer loop, so that straight cuts collide,
 # drawn independently in source and target), plus the project's own pairs with holes
-# (testdata/polygons/*_hole*.json, testdata/silhouettes/ring.png and frame.png).
+# (testdata/polygons/*_hole*.json, testdata/silhouettes/ring.png and frame.png) and one large
+# pair (two holes, 200 vertices on every loop: the holes side by side against one above the other).
 # Usage: scripts/eval-holes.sh [-n PAIRS] [-s FIRST_SEED] [-k]
 #   -n  random pairs (default 100)   -s  first seed (default 10000)   -k  keep the work folder
 # A candidate shape the tool refuses as invalid (exit 3: the generator drew a hole touching
 # another loop) is redrawn with the next seed and counted as a redraw, not as a failure.
-# Prints one row per fixed pair, then totals over the random pairs; exits 1 if any pair that the
+# Prints one row per fixed pair (seconds: triangulation wall time, from the report), then totals
+# over the random pairs; exits 1 if any pair that the
 # tool accepted fails (exit other than 0 and 3, or a mesh that cli-check refuses).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -56,6 +58,20 @@ def shape(seed, outer, sizes):
         holes.append(blob(rng, n, rho * math.cos(t), rho * math.sin(t), rng.uniform(0.05, 0.2), 0.6, True))
     return ('{"version": 2, "polygon": %s, "holes": [%s]}\n' %
             (loop(blob(rng, outer, 0, 0, 1, 0.7, False)), ", ".join(loop(h) for h in holes)))
+def wavy(cx, cy, rx, ry, n, seed, cw):
+    rng = random.Random(seed)
+    pts = []
+    for k in range(n):
+        t = 2 * math.pi * k / n
+        f = 1 + 0.05 * math.sin(5 * t) + 0.01 * rng.uniform(-1, 1)
+        pts.append((round(cx + rx * f * math.cos(t), 6), round(cy + ry * f * math.sin(t), 6)))
+    return pts[::-1] if cw else pts
+for name, loops in [("big_p", [(0, 0, 1.0, 1.0), (-0.45, 0, 0.25, 0.25), (0.45, 0, 0.25, 0.25)]),
+                    ("big_q", [(0, 0, 1.3, 0.8), (0, 0.35, 0.3, 0.2), (0, -0.35, 0.3, 0.2)])]:
+    L = [wavy(*c, 200, first + k, k > 0) for k, c in enumerate(loops)]
+    with open(os.path.join(out, name + ".json"), "w") as f:
+        f.write('{"version": 2, "polygon": %s, "holes": [%s]}\n' %
+                (loop(L[0]), ", ".join(loop(h) for h in L[1:])))
 seed = first
 for i in range(pairs):
     sizes = [3 + (i // 3 + k) % 4 for k in range(1 + i % 3)]
@@ -89,6 +105,7 @@ run two-holes "$P/two_holes_a.json" "$P/two_holes_b.json" || failed=1
 run ring-frame-png "$S/ring.png" "$S/frame.png" || failed=1
 mkdir -p "$work/shapes"
 shapes "$seed" "$pairs" "$work/shapes"
+run big-200 "$work/shapes/big_p.json" "$work/shapes/big_q.json" || failed=1
 redraws=0
 for ((i = 0; i < pairs; ++i)); do
   for ((k = 0; k < 20; ++k)); do
@@ -108,12 +125,13 @@ def row(r):
     s = rep.get("stats", {})
     return [r[0], "ok", rep.get("holes", 0), rep["vertices"], rep["steiner_points"],
             s.get("straight_cuts", 0), s.get("link_cuts", 0), s.get("cut_steiner", 0),
-            "%.2f" % rep["source"]["min_angle"], "%.2f" % rep["target"]["min_angle"]]
+            "%.2f" % rep["source"]["min_angle"], "%.2f" % rep["target"]["min_angle"],
+            "%.3f" % rep["seconds"]]
 rows = [row(l.rstrip("\n").split("\t")) for l in open(sys.argv[1]) if l.strip()]
 print("pair\tstatus\tholes\tvertices\tsteiner\tstraight_cuts\tlink_cuts\tcut_steiner\t"
-      "source_min_angle\ttarget_min_angle")
-for r in rows[:3]: print("\t".join(str(v) for v in r))
-rows = rows[3:]
+      "source_min_angle\ttarget_min_angle\tseconds")
+for r in rows[:4]: print("\t".join(str(v) for v in r))
+rows = rows[4:]
 ok = [r for r in rows if r[1] == "ok"]
 n = len(rows)
 def mean(i): return sum(float(r[i]) for r in ok) / max(1, len(ok))
