@@ -15,8 +15,10 @@ namespace morphkit {
 /// @param[in] Q  target: as many holes as P, each loop with as many vertices as P's loop of the
 ///   same index and the same orientation; row i of each loop corresponds to row i of P's.
 /// @return a mesh that passes check_compatible_mesh(): vertices 0..N-1 are the outer loop's rows
-///   then each hole's rows in order, Steiner points (on cuts, then inside pieces) after;
-///   `boundary` lists the outer loop's rows and `holes[k]` hole k's rows, in input order.
+///   then each hole's rows in order; Steiner points follow: points splitting loop edges (only when
+///   small loops leave the cuts no free vertex: then every loop edge is halved, at most twice),
+///   then points on cuts, then points inside pieces. `boundary` lists the outer loop's rows and
+///   `holes[k]` hole k's rows, in input order, with any edge-splitting points between.
 /// @throws InvalidInput if P or Q is not valid (message prefixed "source: " or "target: "), the
 ///   numbers of holes or of vertices of a loop differ ("source has 2 holes, target has 1"), or a
 ///   loop's orientations differ. @throws SolverError as compatible_cuts() and
