@@ -11,7 +11,8 @@
 # (mean |second difference|, mm) and the mean displacement from the raw input (cm); then the
 # means over all recordings and the issue's goals against raw (bone variation and asymmetry at
 # least 50 % below raw, jitter not above raw nor Holt's, displacement at most 6 cm).
-# Usage: scripts/eval-posture-real.sh (uses $MORPHKIT_BUILD_DIR, default build/; exits 0 with a
+# Usage: [LGP_OPTIONS="..."] scripts/eval-posture-real.sh (LGP_OPTIONS: extra posture-correct
+# options for the LGP rows, for ablations; uses $MORPHKIT_BUILD_DIR, default build/; exits 0 with a
 # message when ../shared/data is absent)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -55,7 +56,8 @@ for r in "${recordings[@]}"; do
   "$bin/posture-correct" --method one-euro raw.csv -o one-euro.csv
   "$bin/posture-correct" model.json raw.csv --method mean-offset --w-temporal 0 --w-reliability 0 \
     -o mean-offset.csv
-  "$bin/posture-correct" model.json raw.csv -o LGP.csv
+  # shellcheck disable=SC2086
+  "$bin/posture-correct" model.json raw.csv ${LGP_OPTIONS:-} -o LGP.csv
   "$bin/posture-eval" --no-truth raw.csv holt.csv one-euro.csv mean-offset.csv LGP.csv |
     awk -v name="$name" 'NR >= 2 && NR <= 6 {
       split("raw holt one-euro mean-offset LGP", m, " ")

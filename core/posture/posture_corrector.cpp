@@ -16,12 +16,26 @@
 #include "core/posture/retarget.h"
 
 namespace morphkit {
+namespace {
+
+OneEuroFilterOptions offset_filter_options(const PostureCorrectorOptions& options) {
+  if (!std::isfinite(options.offset_cutoff) || options.offset_cutoff < 0) {
+    throw InvalidInput("posture corrector: offset cutoff must be >= 0");
+  }
+  OneEuroFilterOptions o = options.output_filter;
+  if (options.offset_cutoff > 0) o.min_cutoff = options.offset_cutoff;
+  o.beta = options.offset_beta;  // OneEuroFilter checks beta >= 0 and finite
+  return o;
+}
+
+}  // namespace
 
 PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOptions& options)
     : model_(std::move(model)),
       options_(options),
       subject_(bone_lengths(model_.reference)),
-      output_filter_(options.output_filter) {
+      output_filter_(options.output_filter),
+      offset_filter_(offset_filter_options(options)) {
   if (model_.joints.size() != static_cast<std::size_t>(kJointCount)) {
     throw InvalidInput("posture model has " + std::to_string(model_.joints.size()) +
                        " joints, not 20");
@@ -241,13 +255,17 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     // and carry the error of one joint down to its children).
     M += retarget(M, subject) - retarget(M, reference);
   }
+  if (options_.offset_cutoff > 0 && options_.spatial == SpatialPredictor::kGp) {
+    const Skeleton offset = t.invert(M) - k;
+    M = t.apply(k + offset_filter_.filter(offset, JointStates::Constant(2)));
+  }
+  if (options_.smooth_output)
+    M = t.apply(output_filter_.filter(t.invert(M), JointStates::Constant(2)));
   if (options_.rigid_bones) M = fit_bone_lengths(M, symmetric_bone_lengths(subject));
   out.skeleton = t.invert(M);
 
   raw_.push_back(k);
   corrected_.push_back(model_body);
-  if (options_.smooth_output)
-    out.skeleton = output_filter_.filter(out.skeleton, JointStates::Constant(2));
   if (raw_.size() > 2) raw_.pop_front();
   if (corrected_.size() > 2) corrected_.pop_front();
   ++frames_;

@@ -76,12 +76,23 @@ struct PostureCorrectorOptions {
   /// extrapolation away from the data (0.3: chosen on scripts/eval-posture-generalise.sh tune;
   /// 0 keeps the reliability of joint_reliability() as it is).
   double min_reliability = 0.3;
-  /// The corrected stream through a one-euro filter (OneEuroFilter with these options) before it
-  /// is returned: the offsets of eq. 5.22 come from local models that take turns frame by frame,
-  /// and a Kinect's jitter passes through them. The temporal term still uses the unfiltered
-  /// corrections. false: no filter.
+  /// The corrected postures through a one-euro filter (OneEuroFilter with these options) before
+  /// the rigid fit (so that the bones stay rigid): a Kinect's jitter passes through the
+  /// correction. It lags (docs/man/posture-correct.md, item 8). The temporal term still uses the
+  /// unfiltered corrections. false: no filter.
   bool smooth_output = false;
-  OneEuroFilterOptions output_filter;
+  OneEuroFilterOptions output_filter;  ///< also gives the stream's rate to the offset filter
+  /// Filter the correction, not the posture: the offset of the corrected skeleton from the
+  /// (filled) Kinect frame, in camera space before the rigid fit, goes through a one-euro filter
+  /// (OneEuroFilter: cutoff offset_cutoff Hz at rest plus offset_beta Hz per m/s of the offset's
+  /// own speed; rate and derivative cutoff of output_filter) and is added back to the frame. The
+  /// local models taking turns frame by frame make the offset jitter by millimetres; where the
+  /// offset itself moves fast (a swap undone, an occlusion) the cutoff rises and it follows. The
+  /// posture itself is not filtered, so a moving joint does not lag. Chosen on
+  /// scripts/eval-posture-generalise.sh tune (docs/man/posture-correct.md). Only with kGp (the
+  /// baselines stay as they were). 0 cutoff: off.
+  double offset_cutoff = 1;
+  double offset_beta = 30;
 };
 
 /// One corrected frame.
@@ -121,6 +132,7 @@ private:
   BoneLengths calibration_count_ = BoneLengths::Zero();
   SubjectBoneLengths subject_;
   OneEuroFilter output_filter_;
+  OneEuroFilter offset_filter_;
   std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space
   std::deque<Skeleton> corrected_;  // last two corrected frames in the reference body, camera space
   // Per tracking state (0 tracked or not tracked, 1 inferred) and joint: the median squared

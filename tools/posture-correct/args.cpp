@@ -94,6 +94,15 @@ void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_flag("--smooth-output", c.smooth_output,
                "Pass the corrected stream through a one-euro filter (--min-cutoff, --beta, ...)");
+  app.add_option("--offset-cutoff", c.offset_cutoff,
+                 "One-euro filter on the correction offset (not the posture): cutoff at rest, Hz "
+                 "(0: off)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  app.add_option("--offset-beta", c.offset_beta,
+                 "The offset filter's cutoff increase per m/s of the offset's speed, Hz")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   app.add_option("--min-reliability", c.min_reliability,
                  "Each observation pulls with at least this reliability (E_R), [0, 1]")
       ->check(CLI::Range(0.0, 1.0))

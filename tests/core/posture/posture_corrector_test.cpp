@@ -185,6 +185,45 @@ TEST_CASE("posture corrector: refuses a model of another skeleton and bad option
   o = {};
   o.min_reliability = -0.1;
   CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+  o = {};
+  o.offset_cutoff = -1;
+  CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+}
+
+TEST_CASE("posture corrector: the offset filter smooths the correction, not the posture",
+          "[posture]") {
+  // Mean |second difference| per joint and frame, metres.
+  const auto second_difference = [](const std::vector<Skeleton>& s) {
+    double sum = 0;
+    for (std::size_t i = 2; i < s.size(); ++i)
+      sum += (s[i] - 2 * s[i - 1] + s[i - 2]).rowwise().norm().sum();
+    return sum / static_cast<double>(s.size() - 2);
+  };
+  const Pairs test = simulate(3, 6, {"walk"}, {}, /*random_errors=*/true);
+  PostureCorrectorOptions unfiltered;
+  unfiltered.offset_cutoff = 0;
+  const std::vector<Skeleton> plain = correct_all(test, unfiltered);
+  const std::vector<Skeleton> filtered = correct_all(test, {});
+  std::vector<Skeleton> plain_offset, filtered_offset;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    plain_offset.push_back(plain[i] - test.kinect[i]);
+    filtered_offset.push_back(filtered[i] - test.kinect[i]);
+  }
+  const double before = second_difference(plain_offset), after = second_difference(filtered_offset);
+  INFO("second difference of the correction: " << before << " m unfiltered, " << after
+                                               << " m filtered");
+  CHECK(after < 0.8 * before);
+  // Not at the cost of the error.
+  CHECK(posture_error(filtered, test.mocap) < 1.05 * posture_error(plain, test.mocap));
+  // A posture held still: the filtered correction converges to the unfiltered one.
+  Pairs still;
+  for (int i = 0; i < 90; ++i) {
+    still.kinect.push_back(test.kinect[0]);
+    still.states.push_back(test.states[0]);
+  }
+  CHECK((correct_all(still, {}).back() - correct_all(still, unfiltered).back())
+            .cwiseAbs()
+            .maxCoeff() < 1e-3);
 }
 
 TEST_CASE(
