@@ -19,6 +19,9 @@
 # Prints the eq. 5.23 error (cm) per test clip for: raw Kinect; the Kinect SDK's Holt smoothing
 # (default preset) and the one-euro filter (no model); the per-joint mean offset of the model's
 # training samples; the local GP mixture (S+T+R, the defaults); then the mean over all clips.
+# Two diagnostic columns follow (not part of the comparison): the raw and LGP errors without
+# the clip's mean offset (posture-eval's "error without it"), the part of the error that a
+# constant translation, such as the drawn sensor's depth bias, does not explain.
 # Usage: [LGP_OPTIONS="..."] scripts/eval-posture-generalise.sh tune|report [SECONDS]
 # (LGP_OPTIONS: extra posture-correct options for the LGP column, for ablations)
 # (SECONDS of procedural motion, default 10; uses $MORPHKIT_BUILD_DIR, default build/; `report`
@@ -48,8 +51,9 @@ cd "$tmp"
 # evaluate NAME MODEL: one line of errors (cm) for test clip NAME (test_NAME.k.csv, .m.csv).
 evaluate() {
   local name="$1" model="$2" k="test_$1.k.csv" m="test_$1.m.csv"
-  local e=()
+  local e=() centred=()
   e+=("$("$bin/posture-eval" "$k" "$m" | awk 'NR == 2 { print $1 }')")
+  centred+=("$("$bin/posture-eval" "$k" "$m" | awk '/^\[1\]/ { print $5 }')")
   for method in holt one-euro; do
     "$bin/posture-correct" --method "$method" "$k" -o c.csv
     e+=("$("$bin/posture-eval" c.csv "$m" | awk 'NR == 2 { print $1 }')")
@@ -59,17 +63,19 @@ evaluate() {
   # shellcheck disable=SC2086
   "$bin/posture-correct" "$model" "$k" ${LGP_OPTIONS:-} -o c.csv
   e+=("$("$bin/posture-eval" c.csv "$m" | awk 'NR == 2 { print $1 }')")
-  printf '%-44s %7s %7s %7s %7s %7s\n' "$name" "${e[@]}" | tee -a rows.txt
+  centred+=("$("$bin/posture-eval" c.csv "$m" | awk '/^\[1\]/ { print $5 }')")
+  printf '%-44s %7s %7s %7s %7s %7s  %7s %7s\n' "$name" "${e[@]}" "${centred[@]}" |
+    tee -a rows.txt
 }
 
 header() {
-  printf '%-44s %7s %7s %7s %7s %7s\n' "$1" raw holt 1euro offset LGP
+  printf '%-44s %7s %7s %7s %7s %7s  %7s %7s\n' "$1" raw holt 1euro offset LGP raw-c LGP-c
 }
 
 summary() {
-  awk '{ for (i = 2; i <= 6; ++i) s[i] += $i; ++n
+  awk '{ for (i = 2; i <= 8; ++i) s[i] += $i; ++n
          worse += ($6 > $2); } END {
-    printf "%-44s %7.2f %7.2f %7.2f %7.2f %7.2f\n", "mean over " n " clips", s[2]/n, s[3]/n, s[4]/n, s[5]/n, s[6]/n
+    printf "%-44s %7.2f %7.2f %7.2f %7.2f %7.2f  %7.2f %7.2f\n", "mean over " n " clips", s[2]/n, s[3]/n, s[4]/n, s[5]/n, s[6]/n, s[7]/n, s[8]/n
     best = s[3] < s[4] ? s[3] : s[4]
     printf "LGP against raw %+.1f%%, mean offset %+.1f%%, better filter %+.1f%%; clips worse than raw: %d\n",
       100 * (s[6] / s[2] - 1), 100 * (s[6] / s[5] - 1), 100 * (s[6] / best - 1), worse }' rows.txt

@@ -20,6 +20,10 @@ PostureErrorProfile posture_error_profile(const std::vector<Skeleton>& a,
     p.frames.push_back(d.mean());
   }
   p.overall = p.joints.mean();
+  for (std::size_t t = 0; t < a.size(); ++t) p.mean_offset += (a[t] - b[t]).colwise().mean() / n;
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    p.without_mean_offset += ((a[t] - b[t]).rowwise() - p.mean_offset).rowwise().norm().mean() / n;
+  }
   return p;
 }
 

@@ -9,6 +9,9 @@ cli_test(${pe} "the truth against itself is 0 cm"
   ARGS ${D}/walk_mocap.csv ${D}/walk_mocap.csv --report @OUT@/r.json
   STDOUT_REGEX "^error \\(cm, eq\\. 5\\.23\\)  file\n +0\\.000  [^\n]*walk_mocap\\.csv\n"
   CHECK1 report @OUT@/r.json frames=60 inputs.0.error_cm=0 inputs.0.joints_cm.HandRight=0)
+cli_test(${pe} "the truth against itself has no mean offset"
+  ARGS ${D}/walk_mocap.csv ${D}/walk_mocap.csv
+  STDOUT_REGEX "\nmean offset \\(cm\\)[^\n]*error without it\n\\[1\\] +0\\.000 +0\\.000 +0\\.000 +0\\.000\n$")
 cli_test(${pe} "raw Kinect: table, JSON, per-frame plot and trajectory"
   ARGS ${D}/walk_kinect.csv ${D}/walk_mocap.csv --report @OUT@/r.json --plot @OUT@/e.png
        --trajectory HandRight @OUT@/t.png

@@ -81,6 +81,15 @@ int run(const Args& a) {
     for (const EvaluatedPostures& e : inputs) table += cell(e.profile.joints[j]);
     table += "\n";
   }
+  // The constant part of the error: a bias no per-frame correction can see.
+  table += "\nmean offset (cm)        x        y        z  error without it\n";
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    char head[24];
+    std::snprintf(head, sizeof head, "%-16s", ("[" + std::to_string(i + 1) + "]").c_str());
+    const PostureErrorProfile& p = inputs[i].profile;
+    table += head + cell(p.mean_offset[0]) + cell(p.mean_offset[1]) + cell(p.mean_offset[2]) +
+             "  " + cell(p.without_mean_offset) + "\n";
+  }
   if (!a.report.empty()) {
     write_file_atomically(
         a.report, [&](std::ostream& o) { write_posture_evaluation_json(o, truth_file, inputs); });

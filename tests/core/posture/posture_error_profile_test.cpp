@@ -44,6 +44,30 @@ TEST_CASE("posture error profile: symmetric, the means agree, zero for equal seq
   CHECK(posture_error_profile(a, a).overall == 0);
 }
 
+TEST_CASE("posture error profile: a constant translation is all mean offset", "[posture]") {
+  Random r(62);
+  std::vector<Skeleton> a, b, noisy;
+  const Eigen::RowVector3d shift(0.01, -0.02, 0.05);
+  for (int t = 0; t < 10; ++t) {
+    Skeleton s, e;
+    for (int j = 0; j < kJointCount; ++j)
+      for (int c = 0; c < 3; ++c) s(j, c) = r.normal(), e(j, c) = 0.01 * r.normal();
+    b.push_back(s), a.push_back(s.rowwise() + shift), noisy.push_back(s + e);
+  }
+  const PostureErrorProfile p = posture_error_profile(a, b);
+  CHECK((p.mean_offset - shift).norm() < 1e-12);
+  CHECK(p.overall == Approx(shift.norm()));
+  CHECK(p.without_mean_offset < 1e-12);
+  // Noise alone: a small mean offset, and the error without it is the error of the sequence
+  // moved back by it.
+  const PostureErrorProfile q = posture_error_profile(noisy, b);
+  CHECK(q.mean_offset.norm() < 0.01);
+  CHECK(q.without_mean_offset > 0);
+  std::vector<Skeleton> centred;
+  for (const Skeleton& s : noisy) centred.push_back(s.rowwise() - q.mean_offset);
+  CHECK(q.without_mean_offset == Approx(posture_error_profile(centred, b).overall));
+}
+
 TEST_CASE("posture error profile: empty or unequal sequences throw", "[posture]") {
   const std::vector<Skeleton> one(1, Skeleton::Zero()), two(2, Skeleton::Zero());
   CHECK_THROWS_AS(posture_error_profile(one, two), InvalidInput);
