@@ -5,6 +5,8 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/geometry/pi.h"
@@ -103,6 +105,7 @@ std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::SparseMatrix<double> A(n, n);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  std::vector<int> analysed;  // the pattern of A that solver was analysed for
   for (int it = 0; it < iterations && energy > 0.0; ++it) {
     triplets.clear();
     Eigen::VectorXd Jtr = Eigen::VectorXd::Zero(n);
@@ -111,7 +114,14 @@ std::vector<Vec2> polish_angles(const std::vector<std::array<int, 3>>& tris,
     A.setFromTriplets(triplets.begin(), triplets.end());
     const Eigen::VectorXd diag = A.diagonal();
     const double scale = diag.maxCoeff();
-    solver.analyzePattern(A);
+    // The fill-reducing ordering depends on the pattern only, which stays while the same corners
+    // lie below the goal.
+    std::vector<int> pattern(A.outerIndexPtr(), A.outerIndexPtr() + n + 1);
+    pattern.insert(pattern.end(), A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+    if (pattern != analysed) {
+      solver.analyzePattern(A);
+      analysed = std::move(pattern);
+    }
     bool stepped = false;
     // Levenberg-Marquardt: raise the damping until a step lowers the energy.
     for (int tries = 0; tries < 12 && !stepped; ++tries) {

@@ -43,24 +43,31 @@ bool RefinementSmoother::smooth_side(int side, int v) {
     const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
     pairs.push_back({tri[(k + 1) % 3], tri[(k + 2) % 3]});
   }
-  const auto angles_at = [&](const Vec2& p, std::vector<double>& out) {
-    out.clear();
-    bool ok = true;
-    for (const auto& [x, y] : pairs) {
-      ok = ok && clearly_positive(p, P[x], P[y]);
-      for (const double a : triangle_angles(p, P[x], P[y])) out.push_back(a * kDegrees);
-    }
-    return ok;
-  };
   std::vector<double> best_angles, trial;
-  angles_at(P[v], best_angles);
+  for (const auto& [x, y] : pairs)
+    for (const double a : triangle_angles(P[v], P[x], P[y])) best_angles.push_back(a * kDegrees);
+  double best_min = *std::min_element(best_angles.begin(), best_angles.end());
+  // The angles at p, or false as soon as a triangle is not clearly positive or an angle falls
+  // below best_min (angles_improve() would refuse both): most trial points stop early.
+  const auto angles_at = [&](const Vec2& p) {
+    trial.clear();
+    for (const auto& [x, y] : pairs) {
+      if (!clearly_positive(p, P[x], P[y])) return false;
+      for (const double a : triangle_angles(p, P[x], P[y])) {
+        if (a * kDegrees < best_min) return false;
+        trial.push_back(a * kDegrees);
+      }
+    }
+    return true;
+  };
   Vec2 best = P[v];
   bool moved = false;
   const auto try_point = [&](const Vec2& p) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return false;
-    if (!angles_at(p, trial) || !angles_improve(trial, best_angles)) return false;
+    if (!angles_at(p) || !angles_improve(trial, best_angles)) return false;
     best = p;
     best_angles = trial;
+    best_min = *std::min_element(best_angles.begin(), best_angles.end());
     moved = true;
     return true;
   };
