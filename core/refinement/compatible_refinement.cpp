@@ -41,6 +41,13 @@ constexpr double kPolishMargin = 0.05;
 constexpr int kTabu = 30;
 // Rounds of polishing, flips and smoothing on the best mesh when it misses its target.
 constexpr int kFinalRounds = 10;
+// Rounds that cannot pay off: the refinement stops ("no operation improves") once the last
+// max(kGainWindow, input vertices) Steiner points have raised the worse mesh's angle-to-target
+// ratio by less than kMinGain (0.1 degrees at a 20-degree target). Where the target is out of
+// reach, new best meshes that gain hundredths of a degree would otherwise go on for thousands
+// of points. A subdivided result that misses the target is kept only at the same rate.
+constexpr int kGainWindow = 50;
+constexpr double kMinGain = 0.005;
 
 struct Score {
   bool edges_ok = true;
@@ -117,6 +124,9 @@ public:
     polish();
     int since_best = 0, since_global = 0;
     born_.assign(mesh_.num_vertices(), -kTabu);
+    const int window = std::max(kGainWindow, mesh_.num_input_vertices());
+    int checkpoint_steiner = mesh_.num_steiner();
+    double checkpoint_worst = best_score.worst;
     for (;;) {
       const Score s = score();
       if (s > best_score && mesh_.min_angle(0) >= floor_[0] && mesh_.min_angle(1) >= floor_[1]) {
@@ -128,6 +138,17 @@ public:
       if (s.met()) {
         result_.stop_reason = "target met";
         break;
+      }
+      if (!s.edges_ok) {
+        checkpoint_steiner = mesh_.num_steiner();
+        checkpoint_worst = best_score.worst;
+      } else if (mesh_.num_steiner() - checkpoint_steiner >= window) {
+        if (best_score.worst - checkpoint_worst < kMinGain) {
+          result_.stop_reason = "no operation improves";
+          break;
+        }
+        checkpoint_steiner = mesh_.num_steiner();
+        checkpoint_worst = best_score.worst;
       }
       if (since_best >= kPatience) {
         result_.stop_reason = "no operation improves";
@@ -420,6 +441,12 @@ CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
         q.source.min_angle >= std::min(input.source.min_angle, best.result.target_angle[0]) &&
         q.target.min_angle >= std::min(input.target.min_angle, best.result.target_angle[1]);
     if (!(next.score > best.score) || !floors) break;
+    // Short of the target, the four times as many points must pay off at the rate the rounds
+    // must (kMinGain per window of Steiner points).
+    const long added = next.result.mesh.source.rows() - best.result.mesh.source.rows();
+    const double window = std::max(kGainWindow, mesh.num_input_vertices);
+    if (!next.result.target_met && next.score.worst - best.score.worst < kMinGain * added / window)
+      break;
     next.result.subdivisions = level;
     best = std::move(next);
   }

@@ -79,7 +79,9 @@ struct CompatibleRefinementResult {
 /// made for both meshes at once), and the better result is returned (on a tie, the one with
 /// fewer Steiner points). If the target is still missed, both runs start again from the better
 /// result subdivided (subdivide_compatible_mesh()), up to `subdivisions` times, and that result
-/// is kept while it is better and each mesh keeps its floor.
+/// is kept while it is better, each mesh keeps its floor and, short of the target, it gains at
+/// the rate the rounds must keep: a run stops ("no operation improves") once the last
+/// max(50, input vertices) Steiner points raised the worse angle-to-target ratio by under 0.005.
 /// Every 20 rounds (every n / 50 rounds on a mesh of n > 1,000 vertices, so that these O(n)
 /// passes cost a bounded amount per round) every vertex is smoothed (two sweeps) and every edge
 /// flipped, and the mesh further below its target may also be re-placed whole by the mean
