@@ -45,9 +45,11 @@ constexpr int kFinalRounds = 10;
 // max(kGainWindow, input vertices) Steiner points have raised the worse mesh's angle-to-target
 // ratio by less than kMinGain (0.1 degrees at a 20-degree target). Where the target is out of
 // reach, new best meshes that gain hundredths of a degree would otherwise go on for thousands
-// of points. A subdivided result that misses the target is kept only at the same rate.
+// of points. A subdivided result that misses the target is kept only at the same rate. Both
+// apply once the worse mesh is at kGainFrom of its target: below, every gain counts.
 constexpr int kGainWindow = 50;
 constexpr double kMinGain = 0.005;
+constexpr double kGainFrom = 0.5;
 
 struct Score {
   bool edges_ok = true;
@@ -139,7 +141,7 @@ public:
         result_.stop_reason = "target met";
         break;
       }
-      if (!s.edges_ok) {
+      if (!s.edges_ok || best_score.worst < kGainFrom) {
         checkpoint_steiner = mesh_.num_steiner();
         checkpoint_worst = best_score.worst;
       } else if (mesh_.num_steiner() - checkpoint_steiner >= window) {
@@ -445,7 +447,8 @@ CompatibleRefinementResult refine_compatible_mesh(const CompatibleMesh& mesh,
     // must (kMinGain per window of Steiner points).
     const long added = next.result.mesh.source.rows() - best.result.mesh.source.rows();
     const double window = std::max(kGainWindow, mesh.num_input_vertices);
-    if (!next.result.target_met && next.score.worst - best.score.worst < kMinGain * added / window)
+    if (!next.result.target_met && best.score.worst >= kGainFrom &&
+        next.score.worst - best.score.worst < kMinGain * added / window)
       break;
     next.result.subdivisions = level;
     best = std::move(next);

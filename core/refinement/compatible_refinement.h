@@ -81,7 +81,8 @@ struct CompatibleRefinementResult {
 /// result subdivided (subdivide_compatible_mesh()), up to `subdivisions` times, and that result
 /// is kept while it is better, each mesh keeps its floor and, short of the target, it gains at
 /// the rate the rounds must keep: a run stops ("no operation improves") once the last
-/// max(50, input vertices) Steiner points raised the worse angle-to-target ratio by under 0.005.
+/// max(50, input vertices) Steiner points raised the worse angle-to-target ratio by under 0.005
+/// (both rules from a ratio of 0.5 on).
 /// Every 20 rounds (every n / 50 rounds on a mesh of n > 1,000 vertices, so that these O(n)
 /// passes cost a bounded amount per round) every vertex is smoothed (two sweeps) and every edge
 /// flipped, and the mesh further below its target may also be re-placed whole by the mean

@@ -172,6 +172,7 @@ TEST_CASE("compatible_refinement: subdivision raises what the runs alone left") 
   CompatibleRefinementOptions options;
   options.min_angle_deg = 40;
   options.max_iterations = 20;
+  options.coarsen = false;  // the Steiner points as the subdivision left them
   int subdivided = 0;
   for (const MeshCase& c : morphkit::test::random_meshes(12, 29)) {
     CAPTURE(c.name);
@@ -190,7 +191,17 @@ TEST_CASE("compatible_refinement: subdivision raises what the runs alone left") 
       ++subdivided;
       CHECK(with.subdivisions == 1);
       CHECK(b >= a);
-      CHECK(with.mesh.source.rows() > without.mesh.source.rows());
+      const long added = with.mesh.source.rows() - without.mesh.source.rows();
+      CHECK(added > 0);
+      // Short of the target and from half of it, the subdivided result must gain 0.005 of the
+      // angle-to-target ratio per max(50, N) Steiner points it adds (the rate of the rounds).
+      const auto worst = [](const auto& r) {
+        return std::min({1.0, min_angle_of(r.mesh, 0) / r.target_angle[0],
+                         min_angle_of(r.mesh, 1) / r.target_angle[1]});
+      };
+      const double window = std::max(50, c.mesh.num_input_vertices);
+      if (!with.target_met && worst(without) >= 0.5)
+        CHECK(worst(with) - worst(without) >= 0.005 * added / window - 1e-4);
     }
     options.keep_boundary = true;
     CHECK(refine_compatible_mesh(c.mesh, options).subdivisions == 0);
