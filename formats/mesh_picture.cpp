@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/geometry/pi.h"
 #include "core/geometry/triangle_min_angle.h"
+#include "core/triangulation/mesh_loops.h"
 #include "formats/bgr_png.h"
 #include "formats/format_error.h"
 #include "formats/write_file_atomically.h"
@@ -123,11 +124,13 @@ void draw_panel(cv::Mat& panel, const char* title, const Points2& V, const Compa
   for (const auto& [u, v] : edges) {
     cv::line(panel, to_pixel(V, u), to_pixel(V, v), kEdge, 1, cv::LINE_AA, kShift);
   }
-  std::vector<cv::Point> loop;
-  for (int i : mesh.boundary) {
-    if (in_range(i)) loop.push_back(to_pixel(V, i));
+  for (const auto& indices : mesh_loops(mesh)) {  // the outer loop, then each hole
+    std::vector<cv::Point> loop;
+    for (int i : indices) {
+      if (in_range(i)) loop.push_back(to_pixel(V, i));
+    }
+    if (!loop.empty()) cv::polylines(panel, loop, true, kBoundary, 2, cv::LINE_AA, kShift);
   }
-  if (!loop.empty()) cv::polylines(panel, loop, true, kBoundary, 2, cv::LINE_AA, kShift);
   // Dots no wider than a fifth of the mean edge, so dense meshes stay readable.
   double edge_sum = 0.0;
   for (const auto& [u, v] : edges) {

@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/geometry/pi.h"
 #include "core/geometry/vec2.h"
+#include "core/triangulation/mesh_loops.h"
 
 namespace morphkit {
 namespace {
@@ -60,7 +61,8 @@ double corner_limit(const Points2& V, const CompatibleMesh& mesh) {
     for (int k = 0; k < 3; ++k)
       sum[F(f, k)] += corner(at(V, F(f, k)), at(V, F(f, (k + 1) % 3)), at(V, F(f, (k + 2) % 3)));
   double limit = 180.0;
-  for (const int v : mesh.boundary) limit = std::min(limit, sum[v]);
+  for (const auto& loop : mesh_loops(mesh))
+    for (const int v : loop) limit = std::min(limit, sum[v]);
   return limit;
 }
 
@@ -92,15 +94,16 @@ MeshEvaluation evaluate_mesh(const CompatibleMesh& mesh, const MeshEvaluationOpt
   if (!(options.histogram_max > 0.0))
     throw InvalidInput("evaluate_mesh: histogram_max must be > 0");
   const MeshQuality q = mesh_quality(mesh);  // checks counts and indices
-  for (const int v : mesh.boundary) {
-    if (v < 0 || v >= mesh.source.rows())
-      throw InvalidInput("evaluate_mesh: boundary index " + std::to_string(v) + " out of range");
-  }
+  for (const auto& loop : mesh_loops(mesh))
+    for (const int v : loop)
+      if (v < 0 || v >= mesh.source.rows())
+        throw InvalidInput("evaluate_mesh: boundary index " + std::to_string(v) + " out of range");
   MeshEvaluation e;
   e.vertices = q.vertices;
   e.steiner_points = q.steiner_points;
   e.triangles = q.triangles;
-  for (const int v : mesh.boundary) e.boundary_steiner_points += v >= mesh.num_input_vertices;
+  for (const auto& loop : mesh_loops(mesh))
+    for (const int v : loop) e.boundary_steiner_points += v >= mesh.num_input_vertices;
   e.source = {q.source, corner_limit(mesh.source, mesh),
               adjacent_area_ratio_p95(mesh.source, mesh.triangles)};
   e.target = {q.target, corner_limit(mesh.target, mesh),

@@ -21,8 +21,9 @@ struct Distribution {
 struct MeshSideEvaluation {
   AngleStats angles;          ///< min/mean angle, % of angles <= 10, 15, 20 degrees (Table 3.2),
                               ///< degenerate triangles
-  double corner_limit = 0.0;  ///< smallest interior boundary corner angle, degrees: no
-                              ///< triangulation keeping the boundary has a larger minimum angle
+  double corner_limit = 0.0;  ///< smallest interior corner angle over every boundary loop (the
+                              ///< outer loop and each hole), degrees: no triangulation keeping
+                              ///< the loops has a larger minimum angle
   /// Size grading: over the interior edges, the 95th percentile (nearest rank) of the larger
   /// over the smaller area of the two triangles on the edge (1 for a uniform mesh; 0 without
   /// interior edges).
@@ -31,6 +32,7 @@ struct MeshSideEvaluation {
 
 /// Quality metrics of a compatible mesh pair (thesis 3.6.2): what ct-eval reports.
 struct MeshEvaluation {
+  /// boundary_steiner_points: Steiner points on any loop (the outer loop or a hole).
   int vertices = 0, steiner_points = 0, boundary_steiner_points = 0, triangles = 0;
   MeshSideEvaluation source, target;
   std::vector<double> edge_deformation;  ///< E per triangle, thesis eqs. 3.7-3.8

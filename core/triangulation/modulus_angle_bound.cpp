@@ -131,6 +131,10 @@ double conductance(const Eigen::MatrixXd& S, int p0, int p1, int p2, int p3) {
 }  // namespace
 
 ModulusAngleBound modulus_angle_bound(const CompatibleMesh& mesh) {
+  if (!mesh.holes.empty())
+    throw InvalidInput("modulus bound: simply-connected meshes only (this one has " +
+                       std::to_string(mesh.holes.size()) +
+                       (mesh.holes.size() == 1 ? " hole)" : " holes)"));
   const int n = mesh.num_input_vertices;
   if (n > kMaxInputVertices)
     throw InvalidInput("modulus bound: " + std::to_string(n) + " input vertices (at most " +

@@ -33,8 +33,10 @@ struct ModulusAngleBound {
 /// So K >= M_source / M_target and its reciprocal, with M_source taken from below and M_target
 /// from above, over all four input vertices. Cost: C(N, 4) quadrilaterals, each four dense
 /// solves the size of the boundary.
+/// Simply-connected only: the quadrilateral moduli above are those of a disk.
 /// @param[in] mesh  a valid compatible mesh (check_compatible_mesh()) with N <= 32 input vertices
-/// @throws InvalidInput if N > 32, the counts differ or an index is out of range.
+/// @throws InvalidInput if the mesh has holes, N > 32, the counts differ or an index is out of
+///   range.
 ModulusAngleBound modulus_angle_bound(const CompatibleMesh& mesh);
 
 }  // namespace morphkit

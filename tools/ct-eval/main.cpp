@@ -15,7 +15,6 @@
 #include "formats/write_file_atomically.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
-#include "tools/common/refuse_holes.h"
 #include "tools/common/run_tool.h"
 #include "tools/ct-eval/args.h"
 #include "tools/ct-eval/requirements.h"
@@ -29,7 +28,6 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh mesh = read_compatible_mesh_file(a.input, &provenance);
-  refuse_holes(mesh, input_name(a.input), kTool);
   const std::string name = input_name(a.input);
   MeshEvaluation e = evaluate_mesh(mesh, a.evaluation);
   if (a.modulus_bound) {
