@@ -44,4 +44,7 @@ ct="$build/bin/ct-triangulate"
 # --match arclength: the correspondence this mesh was made with (before features became the default).
 "$ct" testdata/silhouettes/human.png testdata/silhouettes/airplane.png --vertices 64 \
   --match arclength -o "$here/human_airplane_png.json"
+# A ring against a square frame (one hole each, issue 22), from the silhouettes; the warnings
+# name the specks that --min-area drops.
+"$ct" testdata/silhouettes/ring.png testdata/silhouettes/frame.png -o "$here/ring_frame_png.json" 2>/dev/null
 # square_fan.json and bad_*.json are hand-written (bad_*: one defect each, see their names).

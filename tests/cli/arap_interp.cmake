@@ -41,6 +41,17 @@ cli_test(${ai} "silhouettes: plain eq. 4.10 folds 2 triangles"
 cli_test(${ai} "silhouettes: untangled frames fold none"
   ARGS ${A}/human_airplane_png.json --frames 101 -o @OUT@/frames.json
   CHECK1 frames @OUT@/frames.json --mesh ${A}/human_airplane_png.json --count 101 --max-inverted 0)
+# --- a mesh with a hole (issue 22): the hole stays a hole, no frame folds, OBJ with the holes
+cli_test(${ai} "holes: ring to square frame, no inverted triangle"
+  ARGS ${A}/ring_frame_png.json --frames 101 -o @OUT@/frames.json --report @OUT@/report.json
+       --obj-sequence @OUT@/seq
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/ring_frame_png.json --count 101 --max-inverted 0
+  CHECK2 report @OUT@/report.json summary.max_inverted=0
+  CHECK3 obj @OUT@/seq/frame_0000.obj --mesh ${A}/ring_frame_png.json --flip-y
+  CHECK4 obj @OUT@/seq/frame_0100.obj --mesh ${A}/ring_frame_png.json --flip-y --side target)
+cli_test(${ai} "holes: a hole vertex as --anchor"
+  ARGS ${A}/ring_frame_png.json --anchor 20 --frames 11 -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/ring_frame_png.json --count 11 --max-inverted 0)
 cli_test(${ai} "report keys"
   ARGS ${A}/bar_270.json --frames 3 --report @OUT@/report.json -o @OUT@/frames.json
   CHECK1 report @OUT@/report.json tool=\"arap-interp\" "method=\"arap\"" rotation.start_triangle
@@ -86,6 +97,7 @@ cli_test(${ai} "-v explains on stderr, not stdout"
 set(S ${PROJECT_SOURCE_DIR}/testdata/silhouettes)
 set(both "--source-image ${S}/human_texture.png --target-image ${S}/airplane_texture.png")
 foreach(case "bar_270.json|m.gltf|" "bar_270.json|m.glb|" "human_airplane_png.json|h.gltf|"
+    "ring_frame_png.json|holes.glb|"
     "human_airplane.json|d.glb|" "human_airplane_png.json|t.glb|${both}"
     "human_airplane_png.json|t.gltf|${both} --image-frame 128x128"
     "human_airplane_png.json|s.glb|--source-image ${S}/human_texture.png"

@@ -9,6 +9,8 @@
 //                                            [--uv-side source|target] [--mtllib NAME]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
 //   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
+//                      [--pixel X,Y=C,...]... [--pixel-not X,Y=C,...]...   (pixel (X, Y) from the
+//                                            top left has / has not exactly these channel values)
 //   cli-check same FILE OTHER                (byte-identical files)
 //   cli-check gp-model FILE [--binary] [--same-as OTHER]   (a posture model, either format;
 //                                            --same-as: the same numbers as OTHER's model)
@@ -17,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,6 +33,7 @@
 #include "formats/json_compatible_mesh.h"
 #include "formats/json_gp_model.h"
 #include "formats/json_morph_frames.h"
+#include "formats/png_decoder.h"
 #include "formats/read_gp_model_file.h"
 #include "formats/read_polygon.h"
 
@@ -192,6 +196,41 @@ void check_png(const std::string& file, int min_width, int min_height) {
              std::to_string(min_height));
 }
 
+// Each of `pixels` ("X,Y=C0,C1,...": the channels of pixel (X, Y), top left (0, 0)) holds in the
+// PNG `file` when `equal`, or does not hold when not.
+void check_pixels(const std::string& file, const std::vector<std::string>& pixels, bool equal) {
+  if (pixels.empty()) return;
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const morphkit::DecodedImage image =
+      morphkit::decode_png(bytes, file, morphkit::ImageMode::kNative);
+  for (const std::string& p : pixels) {
+    std::istringstream s(p);
+    int x = -1, y = -1;
+    char comma = 0, eq = 0;
+    expect(bool(s >> x >> comma >> y >> eq) && comma == ',' && eq == '=', "bad --pixel " + p);
+    std::vector<int> want;
+    for (int c; s >> c;) {
+      want.push_back(c);
+      s >> comma;
+    }
+    expect(x >= 0 && y >= 0 && x < image.width && y < image.height &&
+               static_cast<int>(want.size()) == image.channels,
+           file + ": --pixel " + p + " does not fit a " + std::to_string(image.width) + " x " +
+               std::to_string(image.height) + " image of " + std::to_string(image.channels) +
+               " channels");
+    std::vector<int> got;
+    for (int c = 0; c < image.channels; ++c)
+      got.push_back(
+          image.pixels[image.channels * (static_cast<std::size_t>(y) * image.width + x) + c]);
+    std::string text;
+    for (const int c : got) text += (text.empty() ? "" : ",") + std::to_string(c);
+    expect((got == want) == equal, file + ": pixel " + std::to_string(x) + "," + std::to_string(y) +
+                                       " is " + text + (equal ? ", expected " : ", must not be ") +
+                                       p.substr(p.find('=') + 1));
+  }
+}
+
 // Morph frames of `mesh_file`: same triangles and end meshes, end frames exact, at most
 // `max_inverted` inverted triangles in any frame (-1: not checked).
 void check_frames(const std::string& file, const std::string& mesh_file, int count,
@@ -284,6 +323,9 @@ int main(int argc, char** argv) {
   png->add_option("FILE", file)->required();
   png->add_option("--min-width", min_width);
   png->add_option("--min-height", min_height);
+  std::vector<std::string> pixels, not_pixels;
+  png->add_option("--pixel", pixels, "X,Y=C0,C1,...: pixel (X, Y) has these channel values");
+  png->add_option("--pixel-not", not_pixels, "X,Y=C0,C1,...: pixel (X, Y) has other values");
   std::string other;
   CLI::App* same = app.add_subcommand("same", "Two byte-identical files");
   same->add_option("FILE", file)->required();
@@ -299,7 +341,11 @@ int main(int argc, char** argv) {
     if (report->parsed()) check_report(file, keys);
     if (obj->parsed()) check_obj(file, mesh_file, side, flip_y, uv_frame, uv_side, mtllib);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);
-    if (png->parsed()) check_png(file, min_width, min_height);
+    if (png->parsed()) {
+      check_png(file, min_width, min_height);
+      check_pixels(file, pixels, true);
+      check_pixels(file, not_pixels, false);
+    }
     if (same->parsed()) check_same(file, other);
     if (gp_model->parsed()) check_gp_model(file, binary, other);
   } catch (const std::exception& e) {

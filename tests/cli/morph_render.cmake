@@ -97,6 +97,21 @@ test -s '${work}/frame_0005.png' && test -s '${work}/sheet.png' && test -s '${wo
     PROPERTIES LABELS "cli;${mr}")
 endif()
 
+# --- a ring to a square frame (one hole each, issue 22): the hole stays transparent in every
+#     frame, the ring's body does not (pixels of the 64 x 64 silhouettes, y down)
+if(TARGET arap-interp)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${mr}/holes)
+  set(ring ${PROJECT_SOURCE_DIR}/testdata/arap-interp/ring_frame_png.json)
+  set(name "cli: ${mr}: holes: a pixel inside the hole stays background in every frame")
+  add_test(NAME "${name}"
+    COMMAND sh -c "set -e; rm -rf '${work}'; mkdir -p '${work}'; \
+'${cli_bin}/arap-interp' '${ring}' --frames 3 \
+| '${cli_bin}/morph-render' - --view 0,0,64,64 --size 64x64 -o '${work}/f_%d.png'; \
+for f in 0 1 2; do '$<TARGET_FILE:cli-check>' png '${work}/f_$f.png' \
+  --pixel 32,32=0,0,0,0 --pixel 1,1=0,0,0,0 --pixel-not 12,32=0,0,0,0; done")
+  set_tests_properties("${name}" PROPERTIES LABELS "cli;${mr}")
+endif()
+
 # --- --sheet-title and --color-by part
 cli_test(${mr} "contact sheet with a title"
   ARGS ${F} --size 64x64 --sheet @OUT@/sheet.png --sheet-title "rigid interpolation"

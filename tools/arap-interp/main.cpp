@@ -16,7 +16,6 @@
 #include "tools/arap-interp/write_mesh_files.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
-#include "tools/common/refuse_holes.h"
 #include "tools/common/run_tool.h"
 
 namespace morphkit::tools::arap_interp {
@@ -26,7 +25,6 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance);
-  refuse_holes(mesh, input_name(a.mesh), kTool);
   const std::vector<double> times = frame_times(a);
 
   using Clock = std::chrono::steady_clock;
