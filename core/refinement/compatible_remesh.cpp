@@ -176,7 +176,8 @@ double distance_to_boundary(const std::vector<Vec2>& ring, const Vec2& p) {
   return std::sqrt(best);
 }
 
-// The sizing of both meshes: lengths relative to the graded targets, in the metric the two
+// The sizing of both meshes: lengths relative to the graded targets (graded by the distance to
+// the nearest loop, holes included), in the metric the two
 // meshes share (the geometric mean of the relative lengths in each). Where one mesh needs more
 // vertices than the other, both then compromise on size (shape is what the relaxation fixes);
 // the larger of the two ratios gave as good angles with a quarter more Steiner points
@@ -186,13 +187,19 @@ public:
   Sizing(const RefinementMesh& m, const std::array<double, 2>& base, double grading)
       : mesh_(m), base_(base), grading_(grading) {
     for (int side = 0; side < 2; ++side)
-      for (const int v : m.boundary()) ring_[side].push_back(m.position(side, v));
+      for (const auto& loop : m.loops()) {  // the outer loop and each hole
+        std::vector<Vec2>& ring = rings_[side].emplace_back();
+        for (const int v : loop) ring.push_back(m.position(side, v));
+      }
   }
   double relative_length(int a, int b) const {
     double r = 1.0;
     for (int side = 0; side < 2; ++side) {
       const Vec2 &p = mesh_.position(side, a), &q = mesh_.position(side, b);
-      const double inside = grading_ > 0.0 ? distance_to_boundary(ring_[side], 0.5 * (p + q)) : 0.0;
+      double inside = grading_ > 0.0 ? HUGE_VAL : 0.0;
+      if (grading_ > 0.0)
+        for (const auto& ring : rings_[side])
+          inside = std::min(inside, distance_to_boundary(ring, 0.5 * (p + q)));
       const double target = base_[side] + grading_ * inside;
       r *= (p - q).norm() / target;
     }
@@ -203,7 +210,7 @@ private:
   const RefinementMesh& mesh_;
   std::array<double, 2> base_;
   double grading_;
-  std::vector<Vec2> ring_[2];
+  std::vector<std::vector<Vec2>> rings_[2];
 };
 
 }  // namespace

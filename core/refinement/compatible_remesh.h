@@ -32,19 +32,19 @@ struct CompatibleRemeshResult {
 /// Isotropic remeshing of a compatible pair (Botsch-Kobbelt 2004, with one connectivity for both
 /// meshes). Edge lengths are measured relative to the targets in the metric both meshes share,
 /// the geometric mean sqrt(l_source / L_source * l_target / L_target), where each target is
-/// L + grading * (distance of the edge's midpoint from that mesh's boundary): fine along the
-/// boundary, coarser inside. Each round splits every
-/// edge longer than 4/3 there (the midpoint in both meshes), contracts interior Steiner edges
-/// shorter than 4/5 (when no edge at the kept vertex grows past 4/3 of its mesh's target),
-/// flips edges toward the ideal valences (6 inside; at a boundary vertex its corner, averaged
-/// over both meshes, over 60 degrees) where the quadrilateral is convex in both meshes, and
-/// relaxes every free vertex of each mesh on its own toward well-shaped triangles (a lower
-/// squared mean-ratio measure (l0^2 + l1^2 + l2^2) / (2 sqrt(3) area) of its triangles). The two
-/// meshes share only their connectivity, so this gives one that both can carry with better-shaped
-/// triangles; the angle-guarded local operations of refine_compatible_mesh() then polish it. Where
-/// the boundary correspondence forces a region to be long and thin in one mesh and round in the
-/// other, no connectivity makes both well shaped (the map between them is far from conformal).
-/// Every operation keeps both meshes valid (RefinementMesh); angles may drop on the way.
+/// L + grading * (distance of the edge's midpoint from that mesh's nearest loop, outer or hole):
+/// fine along the boundary, coarser inside. Each round splits every edge longer than 4/3 there (the
+/// midpoint in both meshes), contracts interior Steiner edges shorter than 4/5 (when no edge at the
+/// kept vertex grows past 4/3 of its mesh's target), flips edges toward the ideal valences (6
+/// inside; at a boundary vertex its corner, averaged over both meshes, over 60 degrees) where the
+/// quadrilateral is convex in both meshes, and relaxes every free vertex of each mesh on its own
+/// toward well-shaped triangles (a lower squared mean-ratio measure (l0^2 + l1^2 + l2^2) / (2
+/// sqrt(3) area) of its triangles). The two meshes share only their connectivity, so this gives one
+/// that both can carry with better-shaped triangles; the angle-guarded local operations of
+/// refine_compatible_mesh() then polish it. Where the boundary correspondence forces a region to be
+/// long and thin in one mesh and round in the other, no connectivity makes both well shaped (the
+/// map between them is far from conformal). Every operation keeps both meshes valid
+/// (RefinementMesh); angles may drop on the way.
 CompatibleRemeshResult remesh_compatible(RefinementMesh& mesh,
                                          const CompatibleRemeshOptions& options = {});
 

@@ -13,6 +13,7 @@
 #include "core/geometry/triangle_min_angle.h"
 #include "core/refinement/angles_improve.h"
 #include "core/triangulation/check_compatible_mesh.h"
+#include "core/triangulation/mesh_loops.h"
 
 namespace morphkit {
 namespace {
@@ -36,15 +37,20 @@ RefinementMesh::RefinementMesh(const CompatibleMesh& mesh) {
   vertex_tris_.resize(nv);
   for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f)
     add_triangle({mesh.triangles(f, 0), mesh.triangles(f, 1), mesh.triangles(f, 2)});
-  boundary_ = mesh.boundary;
+  loops_ = mesh_loops(mesh);
   on_boundary_.assign(nv, 0);
-  for (const int v : boundary_) on_boundary_[v] = 1;
+  for (const auto& loop : loops_)
+    for (const int v : loop) on_boundary_[v] = 1;
   num_input_ = mesh.num_input_vertices;
   for (int side = 0; side < 2; ++side) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < boundary_.size(); ++i)
-      sum += (pos_[side][boundary_[i]] - pos_[side][boundary_[(i + 1) % boundary_.size()]]).norm();
-    min_spacing_[side] = 1e-4 * sum / static_cast<double>(boundary_.size());
+    std::size_t edges = 0;
+    for (const auto& loop : loops_) {
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        sum += (pos_[side][loop[i]] - pos_[side][loop[(i + 1) % loop.size()]]).norm();
+      edges += loop.size();
+    }
+    min_spacing_[side] = 1e-4 * sum / static_cast<double>(edges);
   }
 }
 
@@ -60,7 +66,8 @@ CompatibleMesh RefinementMesh::mesh() const {
   m.triangles.resize(num_triangles(), 3);
   for (int t = 0; t < num_triangles(); ++t)
     for (int k = 0; k < 3; ++k) m.triangles(t, k) = tris_[t][k];
-  m.boundary = boundary_;
+  m.boundary = loops_[0];
+  m.holes.assign(loops_.begin() + 1, loops_.end());
   m.num_input_vertices = num_input_;
   return m;
 }
@@ -108,23 +115,25 @@ double RefinementMesh::interior_angle(int side, int v) const {
 
 double RefinementMesh::corner_limit(int side) const {
   double limit = 180.0;
-  for (const int v : boundary_) limit = std::min(limit, interior_angle(side, v));
+  for (const auto& loop : loops_)
+    for (const int v : loop) limit = std::min(limit, interior_angle(side, v));
   return limit;
 }
 
 double RefinementMesh::compatible_corner_limit() const {
   double limit = 180.0;
-  for (const int v : boundary_) {
-    const double a = interior_angle(0, v), b = interior_angle(1, v);
-    // Every corner is below 180 degrees: k > max(a, b) / 180.
-    const int k_min = static_cast<int>(std::floor(std::max(a, b) / 180.0)) + 1;
-    double best = 0.0;
-    for (int k = k_min; k <= k_min + 64; ++k) {
-      const double x = a / k, y = b / k;
-      best = std::max(best, std::min({x, y, (180.0 - x) / 2.0, (180.0 - y) / 2.0}));
+  for (const auto& loop : loops_)
+    for (const int v : loop) {
+      const double a = interior_angle(0, v), b = interior_angle(1, v);
+      // Every corner is below 180 degrees: k > max(a, b) / 180.
+      const int k_min = static_cast<int>(std::floor(std::max(a, b) / 180.0)) + 1;
+      double best = 0.0;
+      for (int k = k_min; k <= k_min + 64; ++k) {
+        const double x = a / k, y = b / k;
+        best = std::max(best, std::min({x, y, (180.0 - x) / 2.0, (180.0 - y) / 2.0}));
+      }
+      limit = std::min(limit, best);
     }
-    limit = std::min(limit, best);
-  }
   return limit;
 }
 
@@ -334,11 +343,12 @@ int RefinementMesh::split_edge(int a, int b) {
     add_triangle({m, a, d});
   } else {
     on_boundary_[m] = 1;
-    const int n = static_cast<int>(boundary_.size());
+    std::vector<int>& loop = loops_[loop_of(a)];
+    const int n = static_cast<int>(loop.size());
     for (int i = 0; i < n; ++i) {
-      const int u = boundary_[i], w = boundary_[(i + 1) % n];
+      const int u = loop[i], w = loop[(i + 1) % n];
       if ((u == a && w == b) || (u == b && w == a)) {
-        boundary_.insert(boundary_.begin() + i + 1, m);
+        loop.insert(loop.begin() + i + 1, m);
         break;
       }
     }
@@ -381,8 +391,8 @@ bool RefinementMesh::move_vertex(int side, int v, const Vec2& p) {
 
 bool RefinementMesh::set_positions(int side, std::vector<Vec2> positions) {
   if (positions.size() != pos_[side].size()) return false;
-  for (const int v : boundary_)
-    if (v < num_input_ && positions[v] != pos_[side][v]) return false;
+  for (int v = 0; v < num_input_; ++v)
+    if (on_boundary_[v] && positions[v] != pos_[side][v]) return false;
   for (const auto& [a, b, c] : tris_)
     if (!(orient2(positions[a], positions[b], positions[c]) > 0.0)) return false;
   pos_[side] = std::move(positions);
@@ -390,10 +400,17 @@ bool RefinementMesh::set_positions(int side, std::vector<Vec2> positions) {
 }
 
 std::array<int, 2> RefinementMesh::boundary_neighbours(int v) const {
-  const int n = static_cast<int>(boundary_.size());
-  const int i =
-      static_cast<int>(std::find(boundary_.begin(), boundary_.end(), v) - boundary_.begin());
-  return {boundary_[(i + n - 1) % n], boundary_[(i + 1) % n]};
+  const std::vector<int>& loop = loops_[loop_of(v)];
+  const int n = static_cast<int>(loop.size());
+  const int i = static_cast<int>(std::find(loop.begin(), loop.end(), v) - loop.begin());
+  return {loop[(i + n - 1) % n], loop[(i + 1) % n]};
+}
+
+int RefinementMesh::loop_of(int v) const {
+  for (std::size_t l = 0; l < loops_.size(); ++l)
+    if (std::find(loops_[l].begin(), loops_[l].end(), v) != loops_[l].end())
+      return static_cast<int>(l);
+  throw InvalidInput("vertex " + std::to_string(v) + " is on no boundary loop");
 }
 
 int RefinementMesh::try_collapse(int v, int u) { return collapse(v, u, nullptr, nullptr); }
@@ -472,7 +489,10 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
   }
   remove_triangle(std::max(t1, t2));
   if (std::min(t1, t2) >= 0) remove_triangle(std::min(t1, t2));
-  if (boundary) boundary_.erase(std::find(boundary_.begin(), boundary_.end(), v));
+  if (boundary) {
+    std::vector<int>& loop = loops_[loop_of(v)];
+    loop.erase(std::find(loop.begin(), loop.end(), v));
+  }
   // The last vertex moves into slot v.
   const int last = num_vertices() - 1;
   int result = u;
@@ -483,8 +503,9 @@ int RefinementMesh::collapse(int v, int u, const std::function<bool(int, int)>* 
     for (const int t : vertex_tris_[v])
       for (int& x : tris_[t])
         if (x == last) x = v;
-    for (int& b : boundary_)
-      if (b == last) b = v;
+    for (auto& loop : loops_)
+      for (int& b : loop)
+        if (b == last) b = v;
     if (u == last) result = v;
   }
   for (auto& P : pos_) P.pop_back();

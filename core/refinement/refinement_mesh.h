@@ -28,8 +28,12 @@ public:
   const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
   const Vec2& position(int side, int v) const { return pos_[side][v]; }
   bool is_boundary_vertex(int v) const { return on_boundary_[v] != 0; }
-  /// The boundary loop, counter-clockwise (as CompatibleMesh::boundary).
-  const std::vector<int>& boundary() const { return boundary_; }
+  /// The outer boundary loop (as CompatibleMesh::boundary).
+  const std::vector<int>& boundary() const { return loops_[0]; }
+  /// Every boundary loop: the outer loop, then each hole (as CompatibleMesh::holes). Hole loops
+  /// are boundaries like the outer loop: their input vertices stay, their Steiner points move
+  /// only along them, a split of one of their edges joins that loop, and mesh() returns them.
+  const std::vector<std::vector<int>>& loops() const { return loops_; }
   /// Shortest spacing worth making in mesh `side`: 1e-4 times the mean length of its input
   /// boundary edges. Refinement splits no shorter edge and slides no boundary point closer to
   /// its neighbour: near a sharp corner, halving could otherwise go on until the angles there
@@ -44,8 +48,9 @@ public:
   std::array<double, 3> triangle_angles(int side, int t) const;
   /// Smallest angle of triangle t in one mesh.
   double triangle_min_angle(int side, int t) const;
-  /// Corner limit of one mesh: the smallest interior angle of its boundary polygon. Every
-  /// triangulation that keeps the boundary vertices has a minimum angle at most this.
+  /// Corner limit of one mesh: the smallest interior angle over its boundary loops (holes
+  /// included). Every triangulation that keeps the boundary vertices has a minimum angle at most
+  /// this.
   double corner_limit(int side) const;
   /// Compatible corner limit: a bound on the smaller of the two meshes' minimum angles for every
   /// compatible triangulation that keeps the boundary vertices. At a boundary vertex with interior
@@ -86,8 +91,9 @@ public:
   /// edges of each flipped quadrilateral, until none is left. @return the number of flips.
   int flip_edges(std::vector<std::array<int, 2>> edges);
   /// Inserts the midpoint of edge a-b in both meshes (a boundary edge too: the new vertex joins
-  /// `boundary` between a and b). @return the new vertex, or -1 (mesh unchanged) when rounding
-  /// would give a half of a sliver a non-positive area. @throws InvalidInput if a-b is no edge.
+  /// the loop of a and b, the outer loop or a hole, between them). @return the new vertex, or -1
+  /// (mesh unchanged) when rounding would give a half of a sliver a non-positive area. @throws
+  /// InvalidInput if a-b is no edge.
   int split_edge(int a, int b);
   /// Inserts a vertex inside triangle t at the same barycentric coordinates (all > 0, sum 1) in
   /// both meshes: a point's mean value coordinates with respect to the triangle around it are its
@@ -131,7 +137,7 @@ public:
   const std::vector<std::array<int, 3>>& triangles() const { return tris_; }
   const std::vector<Vec2>& positions(int side) const { return pos_[side]; }
   int num_input_vertices() const { return num_input_; }
-  /// The boundary vertices before and after boundary vertex v along boundary().
+  /// The boundary vertices before and after boundary vertex v along its loop (loops()).
   std::array<int, 2> boundary_neighbours(int v) const;
   /// Interior angle of the boundary polygon at boundary vertex v in one mesh, degrees: the sum
   /// of the triangle corners at v.
@@ -148,12 +154,14 @@ private:
                const std::array<double, 2>* floor);
   /// The vertex of triangle t that is neither a nor b.
   int third_vertex(int t, int a, int b) const;
+  /// Index into loops_ of the loop holding boundary vertex v.
+  int loop_of(int v) const;
 
   std::vector<Vec2> pos_[2];
   std::vector<std::array<int, 3>> tris_;
   std::vector<std::vector<int>> vertex_tris_;  // triangles around each vertex
   std::vector<char> on_boundary_;
-  std::vector<int> boundary_;
+  std::vector<std::vector<int>> loops_;  // loops_[0] the outer loop, then the holes
   int num_input_ = 0;
   double min_spacing_[2] = {0.0, 0.0};
 };

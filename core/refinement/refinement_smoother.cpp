@@ -175,23 +175,24 @@ bool RefinementSmoother::replace_if_better(int side, std::vector<Vec2> moved) {
 
 bool RefinementSmoother::polish_interior(int side, double goal_deg) {
   const auto& P = mesh_.positions(side);
-  const std::vector<int>& boundary = mesh_.boundary();
   const int nv = mesh_.num_vertices(), inputs = mesh_.num_input_vertices();
   std::vector<bool> movable(nv);
   for (int v = 0; v < nv; ++v) movable[v] = !mesh_.is_boundary_vertex(v);
-  // Boundary Steiner points slide along the input edge they lie on, from its first corner
-  // (start) along slide, the vector to its second corner.
-  const int n = static_cast<int>(boundary.size());
+  // Boundary Steiner points (of every loop, holes included) slide along the input edge they lie
+  // on, from its first corner (start) along slide, the vector to its second corner.
   std::vector<Vec2> slide(nv, Vec2::Zero());
   std::vector<int> start(nv, -1);
-  for (int i = 0; i < n; ++i) {
-    const int v = boundary[i];
-    if (v < inputs) continue;
-    int j = i, k = i;
-    while (boundary[j] >= inputs) j = (j + n - 1) % n;
-    while (boundary[k] >= inputs) k = (k + 1) % n;
-    start[v] = boundary[j];
-    slide[v] = P[boundary[k]] - P[boundary[j]];
+  for (const std::vector<int>& boundary : mesh_.loops()) {
+    const int n = static_cast<int>(boundary.size());
+    for (int i = 0; i < n; ++i) {
+      const int v = boundary[i];
+      if (v < inputs) continue;
+      int j = i, k = i;
+      while (boundary[j] >= inputs) j = (j + n - 1) % n;
+      while (boundary[k] >= inputs) k = (k + 1) % n;
+      start[v] = boundary[j];
+      slide[v] = P[boundary[k]] - P[boundary[j]];
+    }
   }
   std::vector<Vec2> moved = polish_angles(mesh_.triangles(), P, movable, goal_deg, 60, slide);
   for (int v = 0; v < nv; ++v) {
@@ -199,11 +200,14 @@ bool RefinementSmoother::polish_interior(int side, double goal_deg) {
     const Vec2 c0 = P[start[v]], d = slide[v];
     moved[v] = c0 + (moved[v] - c0).dot(d) / d.squaredNorm() * d;  // back onto the edge line
   }
-  for (int i = 0; i < n; ++i) {
-    const int a = boundary[i], b = boundary[(i + 1) % n];
-    if ((start[a] >= 0 || start[b] >= 0) &&
-        !((moved[b] - moved[a]).norm() >= mesh_.min_spacing(side)))
-      return false;  // a boundary point slid into its neighbour
+  for (const std::vector<int>& boundary : mesh_.loops()) {
+    const int n = static_cast<int>(boundary.size());
+    for (int i = 0; i < n; ++i) {
+      const int a = boundary[i], b = boundary[(i + 1) % n];
+      if ((start[a] >= 0 || start[b] >= 0) &&
+          !((moved[b] - moved[a]).norm() >= mesh_.min_spacing(side)))
+        return false;  // a boundary point slid into its neighbour
+    }
   }
   return replace_if_better(side, std::move(moved));
 }

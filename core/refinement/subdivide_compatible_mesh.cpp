@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/triangulation/mesh_loops.h"
 
 namespace morphkit {
 
@@ -21,8 +22,10 @@ CompatibleMesh subdivide_compatible_mesh(const CompatibleMesh& mesh) {
       if (!in_range(mesh.triangles(t, k))) throw InvalidInput("triangle index out of range");
     }
   }
-  if (!std::all_of(mesh.boundary.begin(), mesh.boundary.end(), in_range))
-    throw InvalidInput("boundary index out of range");
+  const std::vector<std::vector<int>> loops = mesh_loops(mesh);
+  for (const auto& loop : loops)
+    if (!std::all_of(loop.begin(), loop.end(), in_range))
+      throw InvalidInput("boundary index out of range");
 
   // Midpoint index per edge (smaller vertex first), in order of first appearance.
   std::map<std::pair<int, int>, int> midpoint;
@@ -52,13 +55,16 @@ CompatibleMesh subdivide_compatible_mesh(const CompatibleMesh& mesh) {
     out.source.row(n + e) = 0.5 * (mesh.source.row(a) + mesh.source.row(b));
     out.target.row(n + e) = 0.5 * (mesh.target.row(a) + mesh.target.row(b));
   }
-  const std::size_t nb = mesh.boundary.size();
-  for (std::size_t i = 0; i < nb; ++i) {
-    const int a = mesh.boundary[i], b = mesh.boundary[(i + 1) % nb];
-    const auto it = midpoint.find(std::minmax(a, b));
-    if (it == midpoint.end()) throw InvalidInput("boundary edge is not an edge of a triangle");
-    out.boundary.push_back(a);
-    out.boundary.push_back(it->second);
+  for (std::size_t l = 0; l < loops.size(); ++l) {  // the outer loop, then each hole
+    std::vector<int>& split = l == 0 ? out.boundary : out.holes.emplace_back();
+    const std::size_t nb = loops[l].size();
+    for (std::size_t i = 0; i < nb; ++i) {
+      const int a = loops[l][i], b = loops[l][(i + 1) % nb];
+      const auto it = midpoint.find(std::minmax(a, b));
+      if (it == midpoint.end()) throw InvalidInput("boundary edge is not an edge of a triangle");
+      split.push_back(a);
+      split.push_back(it->second);
+    }
   }
   out.num_input_vertices = mesh.num_input_vertices;
   // Each triangle's layers go to its four children.

@@ -9,7 +9,8 @@ namespace morphkit {
 /// so every angle stays as it was (up to rounding) while the connectivity gains the freedom of
 /// four times as many triangles. The input vertices keep their indices; the midpoints follow,
 /// numbered in the order their edges first appear (triangle by triangle, edges ab, bc, ca); each
-/// boundary midpoint goes into `boundary` between its edge's two vertices. Per-triangle layers
+/// boundary midpoint goes into its loop (`boundary` or a hole of `holes`) between its edge's
+/// two vertices. Per-triangle layers
 /// are copied to the four triangles that replace it.
 /// @param[in] mesh  a mesh that passes check_compatible_mesh()
 /// @return the subdivided mesh: #V + #E vertices, 4 #F triangles

@@ -197,13 +197,24 @@ foreach(bad "hole_outside:hole 0 is outside the outer loop"
     STDERR_REGEX "${file}\\.json: ${message}")
 endforeach()
 
-# --- the tools after ct-triangulate refuse a mesh with holes rather than corrupt it (issue 22)
-cli_test(ct-refine "holes: refused, not supported yet" RC 3 OUT_EMPTY
-  ARGS ${B}/mesh_with_hole.json -o @OUT@/refined.json
-  STDERR_REGEX "mesh_with_hole\\.json: the mesh has 1 hole: holes are not supported by ct-refine yet")
-cli_test(ct-eval "holes: refused, not supported yet" RC 3 OUT_EMPTY
-  ARGS ${B}/mesh_with_hole.json -o @OUT@/eval.json
-  STDERR_REGEX "holes are not supported by ct-eval yet")
-cli_test(arap-interp "holes: refused, not supported yet" RC 3 OUT_EMPTY
-  ARGS ${B}/mesh_with_hole.json -o @OUT@/frames.json
-  STDERR_REGEX "holes are not supported by arap-interp yet")
+# --- the tools after ct-triangulate on meshes with holes (issue 22): hole loops are boundaries
+set(ring @DATA@/arap-interp/ring_frame_png.json)
+cli_test(ct-refine "holes: ring to frame, every loop kept, the target met"
+  ARGS ${ring} -o @OUT@/refined.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/refined.json --holes 1 --input-vertices 28
+  CHECK2 report @OUT@/report.json target_met=true)
+cli_test(ct-refine "holes: at 36 degrees the loops are split, holes included (16 splits)"
+  ARGS ${ring} --min-angle 36 -o @OUT@/refined.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/refined.json --holes 1 --input-vertices 28
+  CHECK2 report @OUT@/report.json target_met=true stats.boundary_splits=16)
+cli_test(ct-refine "holes: --keep-boundary keeps every loop exactly"
+  ARGS ${ring} --keep-boundary --min-angle 30 -o @OUT@/refined.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/refined.json --holes 1 --input-vertices 28
+  CHECK2 report @OUT@/report.json stats.boundary_splits=0)
+# dart_hole_mesh.json: ct-triangulate testdata/polygons/dart_hole.json testdata/polygons/frame_hole.json
+cli_test(ct-eval "holes: a hole corner counts in the corner limit"
+  ARGS ${B}/dart_hole_mesh.json -o @OUT@/eval.json
+  CHECK1 report @OUT@/eval.json source.corner_limit=73.73979529 target.corner_limit=90)
+cli_test(ct-eval "holes: --modulus-bound is for simply-connected meshes" RC 3 OUT_EMPTY
+  ARGS ${B}/mesh_with_hole.json --modulus-bound -o @OUT@/eval.json
+  STDERR_REGEX "mesh_with_hole\\.json: modulus bound: simply-connected meshes only \\(this one has 1 hole\\)")

@@ -17,7 +17,6 @@
 #include "tools/common/log.h"
 #include "tools/common/mesh_quality_report.h"
 #include "tools/common/progress_bar.h"
-#include "tools/common/refuse_holes.h"
 #include "tools/common/require_valid_mesh.h"
 #include "tools/common/run_tool.h"
 #include "tools/common/warn_degenerate_triangles.h"
@@ -73,7 +72,6 @@ int run(Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance);
-  refuse_holes(input, input_name(a.input), kTool);
   const std::string name = input_name(a.input);
   if (!input.layers.empty()) {
     // Refinement changes the triangles, so per-triangle depth and parts would no longer apply.
