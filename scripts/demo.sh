@@ -5,22 +5,25 @@
 # out/demo/ (frames, contact sheet, GIF, glTF, reports and pictures).
 #   scripts/demo.sh
 #   scripts/demo.sh --pair A.png B.png [--texture T.png | --source-texture S.png --target-texture T.png]
-#                   [--out DIR] [--vertices N] [--frames N]
-# With --pair, any two silhouettes (white on black, e.g. ../shared/data/shapes/kimia99/*.png);
-# textures of another size are scaled onto the silhouettes' pixel frame; without a texture the
-# frames are coloured by rotation angle.
+#                   [--out DIR] [--vertices N] [--frames N] [--sheet FILE.png]
+# With --pair, any two silhouettes (white on black, e.g. ../shared/data/shapes/kimia99/*.png;
+# shapes with holes too, e.g. testdata/silhouettes/ring.png frame.png); textures of another size
+# are scaled onto the silhouettes' pixel frame; without a texture the frames are coloured by
+# rotation angle. --sheet: also the small one-row contact sheet (for the bundled pair:
+# docs/demo-sheet.png).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-usage() { sed -n '3,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '3,13p' "$0" | sed 's/^# \{0,1\}//'; }
 
 source_shape=testdata/silhouettes/human.png target_shape=testdata/silhouettes/airplane.png
 source_texture=testdata/silhouettes/human_texture.png
 target_texture=testdata/silhouettes/airplane_texture.png
-out=out/demo vertices=64 frames=48 bundled=1
+out=out/demo vertices=64 frames=48 small_sheet=docs/demo-sheet.png
 while (($# > 0)); do
   case $1 in
     --pair) (($# >= 3)) || { usage >&2; exit 2; }
-      source_shape=$2 target_shape=$3 source_texture="" target_texture="" bundled=0; shift 3 ;;
+      source_shape=$2 target_shape=$3 source_texture="" target_texture="" small_sheet=""; shift 3 ;;
+    --sheet) (($# >= 2)) || { usage >&2; exit 2; }; small_sheet=$2; shift 2 ;;
     --texture) (($# >= 2)) || { usage >&2; exit 2; }; source_texture=$2 target_texture=$2; shift 2 ;;
     --source-texture) (($# >= 2)) || { usage >&2; exit 2; }; source_texture=$2; shift 2 ;;
     --target-texture) (($# >= 2)) || { usage >&2; exit 2; }; target_texture=$2; shift 2 ;;
@@ -76,8 +79,8 @@ look=(--color-by rotation)
 echo "demo: morph-render (${look[*]})"
 "$b/morph-render" "$out/frames.json" "${look[@]}" --size 512x512 -o "$out/frames/frame_%04d.png" \
   --sheet "$out/contact_sheet.png" --sheet-frames 8 --sheet-columns 4 --video "$out/morph.gif"
-if ((bundled)); then  # the small copy shown in the README
-  "$b/morph-render" "$out/frames.json" "${look[@]}" --sheet docs/demo-sheet.png --sheet-frames 8 \
+if [[ -n $small_sheet ]]; then  # the small copy shown in the README
+  "$b/morph-render" "$out/frames.json" "${look[@]}" --sheet "$small_sheet" --sheet-frames 8 \
     --sheet-columns 8 --sheet-cell 120 --png-level 9
 fi
 

@@ -5,31 +5,42 @@
 # drawn independently in source and target), plus the project's own pairs with holes
 # (testdata/polygons/*_hole*.json, testdata/silhouettes/ring.png and frame.png) and one large
 # pair (two holes, 200 vertices on every loop: the holes side by side against one above the other).
-# Usage: scripts/eval-holes.sh [-n PAIRS] [-s FIRST_SEED] [-k]
-#   -n  random pairs (default 100)   -s  first seed (default 10000)   -k  keep the work folder
+# The fixed pairs and the first -r random pairs then go through ct-refine (defaults: --min-angle
+# 20) and ct-eval; the fixed pairs also through arap-interp (101 frames, smoothstep), counting
+# inverted triangles (refining a random pair takes up to minutes: independently drawn holes make
+# a pair far from similar).
+# Usage: scripts/eval-holes.sh [-n PAIRS] [-r REFINED] [-s FIRST_SEED] [-k]
+#   -n  random pairs (default 100)   -r  of which refined (default 10)   -s  first seed (default
+#   10000)   -k  keep the work folder
 # A candidate shape the tool refuses as invalid (exit 3: the generator drew a hole touching
 # another loop) is redrawn with the next seed and counted as a redraw, not as a failure.
-# Prints one row per fixed pair (seconds: triangulation wall time, from the report), then totals
-# over the random pairs; exits 1 if any pair that the
-# tool accepted fails (exit other than 0 and 3, or a mesh that cli-check refuses).
+# Prints one row per fixed pair (seconds: triangulation and refinement wall time, from the
+# reports; reached: both refined meshes at min(20 degrees, their corner limit), from ct-eval),
+# then totals over the random pairs; exits 1 if any pair that the tool accepted fails (exit other
+# than 0 and 3, or a mesh that cli-check refuses, after ct-triangulate or after ct-refine).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 pairs=100
+refined=10
 seed=10000
 keep=0
-while getopts "n:s:kh" opt; do
+while getopts "n:r:s:kh" opt; do
   case "$opt" in
     n) pairs="$OPTARG" ;;
+    r) refined="$OPTARG" ;;
     s) seed="$OPTARG" ;;
     k) keep=1 ;;
-    *) sed -n '3,12p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    *) sed -n '3,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
 build="${MORPHKIT_BUILD_DIR:-build}"
 [[ "$build" = /* ]] || build="$root/$build"
 tool="$build/bin/ct-triangulate"
+bin="$build/bin"
 check="$build/tests/cli/cli-check"
-[[ -x "$tool" && -x "$check" ]] || { echo "eval-holes: build first ($tool, $check)" >&2; exit 2; }
+for t in "$tool" "$bin/ct-refine" "$bin/ct-eval" "$bin/arap-interp" "$check"; do
+  [[ -x "$t" ]] || { echo "eval-holes: build first ($t)" >&2; exit 2; }
+done
 work="$(mktemp -d "${TMPDIR:-/tmp}/eval-holes.XXXXXX")"
 if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
 
@@ -83,34 +94,53 @@ for i in range(pairs):
 PY
 }
 
-# run NAME SOURCE TARGET: one ct-triangulate run; appends a row to $work/rows.tsv.
+# run NAME SOURCE TARGET [STAGES]: ct-triangulate, then with STAGES "refine" also ct-refine and
+# ct-eval, with "interp" also arap-interp; appends a row to $work/rows.tsv.
 run() {
-  local name="$1" src="$2" tgt="$3" rc=0
-  "$tool" "$src" "$tgt" -o "$work/$name.json" --report "$work/$name.report.json" \
-    2>"$work/$name.err" || rc=$?
+  local name="$1" src="$2" tgt="$3" stages="${4:-}" w="$work/$1" rc=0
+  "$tool" "$src" "$tgt" -o "$w.json" --report "$w.report.json" 2>"$w.err" || rc=$?
   if ((rc == 3)); then return 3; fi
-  if ((rc != 0)) || ! "$check" mesh "$work/$name.json" >/dev/null 2>&1; then
-    printf '%s\tFAIL\t%s\n' "$name" "$(head -1 "$work/$name.err")" >>"$work/rows.tsv"
+  if ((rc != 0)) || ! "$check" mesh "$w.json" >/dev/null 2>&1; then
+    printf '%s\tFAIL\t%s\n' "$name" "$(head -1 "$w.err")" >>"$work/rows.tsv"
     return 1
   fi
-  printf '%s\tok\t%s\n' "$name" "$work/$name.report.json" >>"$work/rows.tsv"
+  if [[ -z "$stages" ]]; then
+    printf '%s\tok\t%s\n' "$name" "$w" >>"$work/rows.tsv"
+    return 0
+  fi
+  if ! "$bin/ct-refine" "$w.json" -o "$w.refined.json" --report "$w.refine.json" 2>"$w.err" ||
+    ! "$check" mesh "$w.refined.json" >/dev/null 2>&1 ||
+    ! "$bin/ct-eval" "$w.refined.json" -o "$w.eval.json" 2>"$w.err"; then
+    printf '%s\tFAIL ct-refine\t%s\n' "$name" "$(head -1 "$w.err")" >>"$work/rows.tsv"
+    return 1
+  fi
+  if [[ "$stages" == interp ]]; then
+    "$bin/arap-interp" "$w.refined.json" --frames 101 --ease smoothstep -o /dev/null \
+      --report "$w.interp.json" 2>"$w.err" || {
+      printf '%s\tFAIL arap-interp\t%s\n' "$name" "$(head -1 "$w.err")" >>"$work/rows.tsv"
+      return 1
+    }
+  fi
+  printf '%s\tok\t%s\n' "$name" "$w" >>"$work/rows.tsv"
 }
 
 : >"$work/rows.tsv"
 failed=0
 P="$root/testdata/polygons"
 S="$root/testdata/silhouettes"
-run frame-ring "$P/frame_hole.json" "$P/ring_hole.json" || failed=1
-run two-holes "$P/two_holes_a.json" "$P/two_holes_b.json" || failed=1
-run ring-frame-png "$S/ring.png" "$S/frame.png" || failed=1
+run frame-ring "$P/frame_hole.json" "$P/ring_hole.json" interp || failed=1
+run two-holes "$P/two_holes_a.json" "$P/two_holes_b.json" interp || failed=1
+run ring-frame-png "$S/ring.png" "$S/frame.png" interp || failed=1
 mkdir -p "$work/shapes"
 shapes "$seed" "$pairs" "$work/shapes"
-run big-200 "$work/shapes/big_p.json" "$work/shapes/big_q.json" || failed=1
+run big-200 "$work/shapes/big_p.json" "$work/shapes/big_q.json" interp || failed=1
 redraws=0
 for ((i = 0; i < pairs; ++i)); do
   for ((k = 0; k < 20; ++k)); do
     rc=0
-    run "random-$i" "$work/shapes/${i}_${k}_p.json" "$work/shapes/${i}_${k}_q.json" || rc=$?
+    stages=""
+    ((i < refined)) && stages=refine
+    run "random-$i" "$work/shapes/${i}_${k}_p.json" "$work/shapes/${i}_${k}_q.json" $stages || rc=$?
     if ((rc == 3)); then redraws=$((redraws + 1)); continue; fi
     if ((rc != 0)); then failed=1; fi
     break
@@ -118,18 +148,29 @@ for ((i = 0; i < pairs; ++i)); do
 done
 
 python3 - "$work/rows.tsv" "$redraws" <<'PY'
-import json, sys
+import json, os, sys
+def load(w, what):
+    f = f"{w}.{what}.json"
+    return json.load(open(f)) if os.path.exists(f) else None
 def row(r):
     if r[1] != "ok": return r
-    rep = json.load(open(r[2]))
+    w = r[2]
+    rep, ref, ev, ip = load(w, "report"), load(w, "refine"), load(w, "eval"), load(w, "interp")
     s = rep.get("stats", {})
-    return [r[0], "ok", rep.get("holes", 0), rep["vertices"], rep["steiner_points"],
-            s.get("straight_cuts", 0), s.get("link_cuts", 0), s.get("cut_steiner", 0),
-            "%.2f" % rep["source"]["min_angle"], "%.2f" % rep["target"]["min_angle"],
-            "%.3f" % rep["seconds"]]
+    out = [r[0], "ok", rep.get("holes", 0), rep["vertices"], rep["steiner_points"],
+           s.get("straight_cuts", 0), s.get("link_cuts", 0), s.get("cut_steiner", 0),
+           "%.2f" % rep["source"]["min_angle"], "%.2f" % rep["target"]["min_angle"],
+           "%.3f" % rep["seconds"]]
+    if ev is None: return out + ["-"] * 6
+    goal = [min(20.0, ev[m]["corner_limit"]) for m in ("source", "target")]
+    reached = all(ev[m]["min_angle"] >= g - 1e-9 for m, g in zip(("source", "target"), goal))
+    return out + [ev["vertices"], "%.2f" % ev["source"]["min_angle"],
+                  "%.2f" % ev["target"]["min_angle"], "yes" if reached else "no",
+                  "%.3f" % ref["seconds"], ip["summary"]["max_inverted"] if ip else "-"]
 rows = [row(l.rstrip("\n").split("\t")) for l in open(sys.argv[1]) if l.strip()]
 print("pair\tstatus\tholes\tvertices\tsteiner\tstraight_cuts\tlink_cuts\tcut_steiner\t"
-      "source_min_angle\ttarget_min_angle\tseconds")
+      "source_min_angle\ttarget_min_angle\tseconds\trefined_vertices\trefined_source_min\t"
+      "refined_target_min\treached\trefine_seconds\tmax_inverted")
 for r in rows[:4]: print("\t".join(str(v) for v in r))
 rows = rows[4:]
 ok = [r for r in rows if r[1] == "ok"]
@@ -137,12 +178,20 @@ n = len(rows)
 def mean(i): return sum(float(r[i]) for r in ok) / max(1, len(ok))
 cuts = sum(int(r[5]) + int(r[6]) for r in ok)
 link = sum(int(r[6]) for r in ok)
-print(f"random pairs: {n}, valid meshes: {len(ok)} ({100.0 * len(ok) / max(1, n):.1f}%), "
+tri_ok = len(ok) + sum(1 for r in rows if r[1] == "FAIL ct-refine")
+print(f"random pairs: {n}, valid meshes: {tri_ok} ({100.0 * tri_ok / max(1, n):.1f}%), "
       f"redrawn candidates: {sys.argv[2]}")
 print(f"cuts: {cuts}, link cuts: {link} ({100.0 * link / max(1, cuts):.1f}%), "
       f"mean Steiner points per pair: {mean(4):.2f} (on cuts {mean(7):.2f})")
 print(f"mean min angle: source {mean(8):.2f} deg, target {mean(9):.2f} deg")
+tried = [r for r in rows if r[1] == "FAIL ct-refine" or (r[1] == "ok" and r[11] != "-")]
+ok = [r for r in tried if r[1] == "ok"]
+reached = sum(1 for r in ok if r[14] == "yes")
+print(f"refined random pairs: {len(tried)}, valid after ct-refine: {len(ok)}, "
+      f"mean min angle source {mean(12):.2f} deg, target {mean(13):.2f} deg, "
+      f"both at min(20, corner limit): {reached} ({100.0 * reached / max(1, len(ok)):.1f}%), "
+      f"mean vertices {mean(11):.1f}, mean {mean(15):.3f} s")
 for r in rows:
-    if r[1] != "ok": print("FAILED:", "\t".join(r))
+    if r[1] != "ok": print("FAILED:", "\t".join(str(v) for v in r))
 PY
 exit "$failed"
