@@ -107,7 +107,7 @@ if(TARGET arap-interp)
     COMMAND sh -c "set -e; rm -rf '${work}'; mkdir -p '${work}'; \
 '${cli_bin}/arap-interp' '${ring}' --frames 3 \
 | '${cli_bin}/morph-render' - --view 0,0,64,64 --size 64x64 -o '${work}/f_%d.png'; \
-for f in 0 1 2; do '$<TARGET_FILE:cli-check>' png '${work}/f_$f.png' \
+for f in 0 1 2; do '$<TARGET_FILE:cli-check>' png '${work}'/f_$f.png \
   --pixel 32,32=0,0,0,0 --pixel 1,1=0,0,0,0 --pixel-not 12,32=0,0,0,0; done")
   set_tests_properties("${name}" PROPERTIES LABELS "cli;${mr}")
 endif()

@@ -76,7 +76,7 @@ TEST_CASE("ArapInterpolator: a shape with 2 holes turned by 120 and 200 degrees 
   }
 }
 
-TEST_CASE("ArapInterpolator: a frame to a ring keeps its hole; a hole vertex as the anchor") {
+TEST_CASE("ArapInterpolator: a frame to a ring keeps its hole, also with a hole vertex as anchor") {
   const PolygonWithHoles frame{morphkit::test::square_loop(0, 0, 10, 10),
                                {morphkit::test::square_loop(3, 3, 7, 7, true)}};
   PolygonWithHoles ring;
