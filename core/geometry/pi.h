@@ -7,5 +7,6 @@ namespace morphkit {
 
 /// pi rounded to the nearest double (equal to M_PI and std::acos(-1.0)).
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / kPi;  ///< degrees per radian
 
 }  // namespace morphkit

@@ -8,6 +8,8 @@
 
 #include "core/errors.h"
 #include "core/geometry/clearly_positive.h"
+#include "core/geometry/compatible_corner_angle.h"
+#include "core/geometry/mean_loop_edge_length.h"
 #include "core/geometry/pi.h"
 #include "core/geometry/triangle_angles.h"
 #include "core/geometry/triangle_min_angle.h"
@@ -17,8 +19,6 @@
 
 namespace morphkit {
 namespace {
-
-constexpr double kDegrees = 180.0 / kPi;
 
 void add_angles(const Vec2& a, const Vec2& b, const Vec2& c, std::vector<double>& out) {
   for (const double x : triangle_angles(a, b, c)) out.push_back(x * kDegrees);
@@ -42,16 +42,8 @@ RefinementMesh::RefinementMesh(const CompatibleMesh& mesh) {
   for (const auto& loop : loops_)
     for (const int v : loop) on_boundary_[v] = 1;
   num_input_ = mesh.num_input_vertices;
-  for (int side = 0; side < 2; ++side) {
-    double sum = 0.0;
-    std::size_t edges = 0;
-    for (const auto& loop : loops_) {
-      for (std::size_t i = 0; i < loop.size(); ++i)
-        sum += (pos_[side][loop[i]] - pos_[side][loop[(i + 1) % loop.size()]]).norm();
-      edges += loop.size();
-    }
-    min_spacing_[side] = 1e-4 * sum / static_cast<double>(edges);
-  }
+  for (int side = 0; side < 2; ++side)
+    min_spacing_[side] = 1e-4 * mean_loop_edge_length(loops_, pos_[side]);
 }
 
 CompatibleMesh RefinementMesh::mesh() const {
@@ -123,17 +115,8 @@ double RefinementMesh::corner_limit(int side) const {
 double RefinementMesh::compatible_corner_limit() const {
   double limit = 180.0;
   for (const auto& loop : loops_)
-    for (const int v : loop) {
-      const double a = interior_angle(0, v), b = interior_angle(1, v);
-      // Every corner is below 180 degrees: k > max(a, b) / 180.
-      const int k_min = static_cast<int>(std::floor(std::max(a, b) / 180.0)) + 1;
-      double best = 0.0;
-      for (int k = k_min; k <= k_min + 64; ++k) {
-        const double x = a / k, y = b / k;
-        best = std::max(best, std::min({x, y, (180.0 - x) / 2.0, (180.0 - y) / 2.0}));
-      }
-      limit = std::min(limit, best);
-    }
+    for (const int v : loop)
+      limit = std::min(limit, compatible_corner_angle(interior_angle(0, v), interior_angle(1, v)));
   return limit;
 }
 

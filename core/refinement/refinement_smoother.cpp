@@ -17,11 +17,7 @@
 #include "core/triangulation/mean_value_mapping.h"
 
 namespace morphkit {
-namespace {
-
-constexpr double kDegrees = 180.0 / kPi;
-
-}  // namespace
+namespace {}  // namespace
 
 RefinementSmoother::RefinementSmoother(RefinementMesh& mesh) : mesh_(mesh) {}
 

@@ -16,7 +16,6 @@
 namespace morphkit {
 namespace {
 
-constexpr double kDegrees = 180.0 / kPi;
 // Fixed histogram ranges keep histograms of different meshes comparable bin by bin.
 constexpr double kAreaRatioRange = 4.0;
 
