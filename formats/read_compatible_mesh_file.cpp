@@ -10,10 +10,11 @@
 
 namespace morphkit {
 
-CompatibleMesh read_compatible_mesh_file(const std::string& path, MeshProvenance* provenance) {
+CompatibleMesh read_compatible_mesh_file(const std::string& path, MeshProvenance* provenance,
+                                         const std::string& tool) {
   const std::string name = input_name(path);
   std::istringstream in(read_text_file(path, kMaxCompatibleMeshJsonBytes));
-  CompatibleMesh mesh = read_compatible_mesh_json(in, name, provenance);
+  CompatibleMesh mesh = read_compatible_mesh_json(in, name, provenance, tool);
   const MeshValidity validity = check_compatible_mesh(mesh);
   if (!validity.ok) throw FormatError(name, "not a valid compatible mesh: " + validity.problem);
   return mesh;

@@ -13,7 +13,9 @@ namespace morphkit {
 /// counts, not a disk, ...), so that tools never process an invalid mesh.
 /// @throws FormatError "<file>: not a valid compatible mesh: <problem>" (exit code 3), or the
 ///   reader's FormatError.
+/// @param tool  named in the refusal of a keyframe sequence (K > 2 shapes, version 3).
 CompatibleMesh read_compatible_mesh_file(const std::string& path,
-                                         MeshProvenance* provenance = nullptr);
+                                         MeshProvenance* provenance = nullptr,
+                                         const std::string& tool = "this tool");
 
 }  // namespace morphkit

@@ -3,6 +3,9 @@
 // is what the test expects, 1 with one line on stderr otherwise.
 //   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
 //                       [--holes H]              (exactly H holes; default any)
+//   cli-check keyframes FILE [--shapes K] [--input-vertices N] [--shape P.json]...
+//                                            (a keyframe mesh of any version, valid in all K
+//                                            shapes; the i-th --shape equal to shape i's rows)
 //   cli-check report FILE KEY[=VALUE]...     (dotted keys; VALUE compared as JSON text; !KEY:
 //                                            the key must be absent)
 //   cli-check obj FILE --mesh MESH.json [--side source|target] [--flip-y] [--uv-frame WxH]
@@ -26,6 +29,7 @@
 
 #include "core/interpolation/frame_quality.h"
 #include "core/triangulation/check_compatible_mesh.h"
+#include "core/triangulation/check_keyframe_mesh.h"
 #include "formats/binary_gp_model.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/json_gp_model.h"
@@ -100,6 +104,23 @@ void check_mesh(const std::string& file, int input_vertices, const std::string& 
   if (!target.empty()) check_rows(mesh.target, target);
   const int steiner = static_cast<int>(mesh.source.rows()) - mesh.num_input_vertices;
   expect(steiner >= min_steiner, "only " + std::to_string(steiner) + " Steiner points");
+}
+
+void check_keyframes(const std::string& file, int shapes, int input_vertices,
+                     const std::vector<std::string>& polygons) {
+  std::ifstream in(file, std::ios::binary);
+  expect(static_cast<bool>(in), file + ": cannot open");
+  const morphkit::KeyframeMesh mesh = morphkit::read_keyframe_mesh_json(in, file);
+  const morphkit::MeshValidity validity = morphkit::check_keyframe_mesh(mesh);
+  expect(validity.ok, file + ": invalid keyframe mesh: " + validity.problem);
+  const int k = static_cast<int>(mesh.shapes.size());
+  expect(shapes < 0 || k == shapes,
+         std::to_string(k) + " shapes, expected " + std::to_string(shapes));
+  expect(input_vertices < 0 || mesh.num_input_vertices == input_vertices,
+         "num_input_vertices is " + std::to_string(mesh.num_input_vertices) + ", expected " +
+             std::to_string(input_vertices));
+  expect(static_cast<int>(polygons.size()) <= k, "more --shape files than shapes");
+  for (std::size_t i = 0; i < polygons.size(); ++i) check_rows(mesh.shapes[i], polygons[i]);
 }
 
 // The OBJ must hold exactly the mesh's `side` vertices (z = 0, y negated with `flip_y`) and its
@@ -258,6 +279,13 @@ int main(int argc, char** argv) {
   mesh->add_option("--target", target, "polygon JSON equal to the first target rows");
   mesh->add_option("--min-steiner", min_steiner);
   mesh->add_option("--holes", holes, "the mesh must have exactly this many holes");
+  int shape_count = -1;
+  std::vector<std::string> shape_files;
+  CLI::App* keyframes = app.add_subcommand("keyframes", "A keyframe mesh JSON, valid in all K");
+  keyframes->add_option("FILE", file)->required();
+  keyframes->add_option("--shapes", shape_count, "the mesh must have exactly K shapes");
+  keyframes->add_option("--input-vertices", input_vertices);
+  keyframes->add_option("--shape", shape_files, "polygon JSON equal to the first rows of shape i");
   CLI::App* report = app.add_subcommand("report", "A report JSON with the given keys");
   report->add_option("FILE", file)->required();
   report->add_option("KEYS", keys);
@@ -296,6 +324,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner, holes);
+    if (keyframes->parsed()) check_keyframes(file, shape_count, input_vertices, shape_files);
     if (report->parsed()) check_report(file, keys);
     if (obj->parsed()) check_obj(file, mesh_file, side, flip_y, uv_frame, uv_side, mtllib);
     if (frames->parsed()) check_frames(file, mesh_file, count, max_inverted, rotations);

@@ -207,3 +207,44 @@ cli_test(ct-eval "holes: refused, not supported yet" RC 3 OUT_EMPTY
 cli_test(arap-interp "holes: refused, not supported yet" RC 3 OUT_EMPTY
   ARGS ${B}/mesh_with_hole.json -o @OUT@/frames.json
   STDERR_REGEX "holes are not supported by arap-interp yet")
+
+# --- keyframe sequences (issue 23): SOURCE TARGET MORE... gives one mesh valid in all K shapes
+cli_test(${ct} "keyframes: three polygons, identity, version 3 with --check"
+  ARGS ${P}/square.json ${P}/quad.json ${P}/square.json --check -o @OUT@/mesh.json
+       --report @OUT@/report.json
+  CHECK1 keyframes @OUT@/mesh.json --shapes 3 --input-vertices 4 --shape ${P}/square.json
+         --shape ${P}/quad.json --shape ${P}/square.json
+  CHECK2 report @OUT@/report.json shapes=3 "correspondence.method=\"identity\"" steiner_points
+         min_angle shape_0.min_angle shape_2.min_angle stats.overlay_crossings seconds)
+cli_test(${ct} "keyframes: a looped sequence of silhouettes, resampled"
+  ARGS ${S}/human.png ${S}/airplane.png ${P}/star.json ${S}/human.png --vertices 40
+       -o @OUT@/mesh.json --report @OUT@/report.json
+  CHECK1 keyframes @OUT@/mesh.json --shapes 4 --input-vertices 40
+  CHECK2 report @OUT@/report.json shapes=4 "correspondence.method=\"automatic\""
+         correspondence.vertices=40)
+cli_test(${ct} "keyframes: unequal polygon counts are resampled to the largest"
+  ARGS ${P}/comb.json ${P}/hexagon.json ${P}/star.json -o @OUT@/mesh.json
+  CHECK1 keyframes @OUT@/mesh.json --shapes 3 --input-vertices 12)
+cli_test(${ct} "keyframes: two shapes read back as a keyframe mesh of 2"
+  ARGS ${P}/comb.json ${P}/star.json -o @OUT@/mesh.json
+  CHECK1 keyframes @OUT@/mesh.json --shapes 2 --input-vertices 12)
+cli_test(${ct} "keyframes: fewer than two shapes is a usage error" RC 2
+  ARGS ${P}/square.json STDERR_REGEX "TARGET")
+cli_test(${ct} "keyframes: --obj needs two shapes" RC 2
+  ARGS ${P}/square.json ${P}/quad.json ${P}/square.json --obj @OUT@/m
+  STDERR_REGEX "--obj: needs exactly two shapes")
+cli_test(${ct} "keyframes: a shape with holes is refused, naming it" RC 3 OUT_EMPTY
+  ARGS ${P}/frame_hole.json ${P}/frame_hole.json ${P}/frame_hole.json -o @OUT@/mesh.json
+  STDERR_REGEX "frame_hole\\.json: the shape has 1 hole")
+cli_test(${ct} "keyframes: opposite orientation is refused, naming the file" RC 3 OUT_EMPTY
+  ARGS ${P}/square.json ${P}/quad.json ${P}/square_cw.json -o @OUT@/mesh.json
+  STDERR_REGEX "square_cw\\.json: its orientation is opposite")
+cli_test(ct-refine "keyframes: refused, not supported yet" RC 3 OUT_EMPTY
+  ARGS ${B}/keyframes_3.json -o @OUT@/refined.json
+  STDERR_REGEX "keyframes_3\\.json: the mesh has 3 shapes: keyframe sequences are not supported by ct-refine yet")
+cli_test(ct-eval "keyframes: refused, not supported yet" RC 3 OUT_EMPTY
+  ARGS ${B}/keyframes_3.json -o @OUT@/eval.json
+  STDERR_REGEX "keyframe sequences are not supported by ct-eval yet")
+cli_test(arap-interp "keyframes: refused, not supported yet" RC 3 OUT_EMPTY
+  ARGS ${B}/keyframes_3.json -o @OUT@/frames.json
+  STDERR_REGEX "keyframe sequences are not supported by arap-interp yet")

@@ -205,3 +205,90 @@ TEST_CASE("compatible-mesh JSON with holes: malformed holes name the JSON path")
   mesh.holes = {{1, 2, 99}};
   CHECK_THROWS_AS(written(mesh), InvalidInput);
 }
+
+namespace {
+
+KeyframeMesh three_shape_fan(int n) {
+  const CompatibleMesh pair = fan_mesh(n, 5);
+  KeyframeMesh k = KeyframeMesh::from_pair(pair);
+  k.shapes.push_back(pair.target * 0.5);
+  return k;
+}
+
+std::string written_keyframes(const KeyframeMesh& mesh,
+                              const std::vector<ShapeProvenance>& provenance = {}) {
+  std::ostringstream out;
+  write_keyframe_mesh_json(out, mesh, provenance);
+  return out.str();
+}
+
+KeyframeMesh read_keyframes(const std::string& text,
+                            std::vector<ShapeProvenance>* provenance = nullptr) {
+  std::istringstream in(text);
+  return read_keyframe_mesh_json(in, "seq.json", provenance);
+}
+
+}  // namespace
+
+TEST_CASE("keyframe mesh JSON: two shapes are written exactly as write_compatible_mesh_json") {
+  const CompatibleMesh pair = fan_mesh(7, 3);
+  const MeshProvenance p{"a.json", "b.png", "", "b.png", 0, 0, 64, 32};
+  const std::vector<ShapeProvenance> sp = {{"a.json", "", 0, 0}, {"b.png", "b.png", 64, 32}};
+  CHECK(written_keyframes(KeyframeMesh::from_pair(pair), sp) == written(pair, p));
+  std::vector<ShapeProvenance> back;
+  const KeyframeMesh k = read_keyframes(written(pair, p), &back);
+  REQUIRE(k.shapes.size() == 2);
+  CHECK(k.shapes[0] == pair.source);
+  CHECK(k.shapes[1] == pair.target);
+  REQUIRE(back.size() == 2);
+  CHECK(back[1].image == "b.png");
+  CHECK(back[1].image_width == 64);
+}
+
+TEST_CASE("keyframe mesh JSON: version 3, exact round trip and byte-identical re-writing") {
+  const KeyframeMesh k = three_shape_fan(9);
+  const std::vector<ShapeProvenance> sp = {{"a.json", "", 0, 0}, {}, {"c.png", "c.png", 8, 9}};
+  const std::string text = written_keyframes(k, sp);
+  CHECK(text.find("\"version\": 3") != std::string::npos);
+  CHECK(text.find("\"source\"") == std::string::npos);
+  std::vector<ShapeProvenance> back;
+  const KeyframeMesh r = read_keyframes(text, &back);
+  REQUIRE(r.shapes.size() == 3);
+  for (std::size_t s = 0; s < 3; ++s) CHECK(r.shapes[s] == k.shapes[s]);
+  CHECK(r.triangles == k.triangles);
+  CHECK(r.boundary == k.boundary);
+  CHECK(r.num_input_vertices == k.num_input_vertices);
+  REQUIRE(back.size() == 3);
+  CHECK(back[0].file == "a.json");
+  CHECK(back[2].image_height == 9);
+  CHECK(written_keyframes(r, back) == text);
+}
+
+TEST_CASE("keyframe mesh JSON: the two-shape reader refuses version 3 naming the tool") {
+  const std::string text = written_keyframes(three_shape_fan(5));
+  std::istringstream in(text);
+  CHECK_THROWS_WITH(read_compatible_mesh_json(in, "seq.json", nullptr, "ct-eval"),
+                    "seq.json: the mesh has 3 shapes: keyframe sequences are not supported by "
+                    "ct-eval yet");
+}
+
+TEST_CASE("keyframe mesh JSON: malformed version 3 files name the JSON path") {
+  const std::string text = written_keyframes(three_shape_fan(5));
+  CHECK_THROWS_WITH(read_keyframes(replaced(text, "\"shapes\"", "\"shapez\"")),
+                    Catch::Contains("missing"));
+  CHECK_THROWS_WITH(read_keyframes(replaced(text, "\"version\": 3", "\"version\": 4")),
+                    Catch::Contains("version"));
+  // Drop the last vertex of the last shape: counts differ.
+  const std::size_t last = text.rfind("\"vertices\"");
+  std::string shorter = text;
+  const std::size_t end = shorter.find("\n      ]", last);
+  const std::size_t cut = shorter.rfind(",\n", end);
+  shorter.erase(cut, end - cut);
+  CHECK_THROWS_WITH(
+      read_keyframes(shorter),
+      Catch::Contains("shapes[2].vertices: 5 vertices, but shapes[0].vertices has 6"));
+  std::ostringstream out;
+  CHECK_THROWS_AS(write_keyframe_mesh_json(out, KeyframeMesh{}), InvalidInput);
+  CHECK_THROWS_AS(write_keyframe_mesh_json(out, three_shape_fan(5), {{}, {}}), InvalidInput);
+  CHECK(out.str().empty());
+}

@@ -25,7 +25,7 @@ namespace {
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
-  const CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance);
+  const CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance, kTool);
   refuse_holes(mesh, input_name(a.mesh), kTool);
   const std::vector<double> times = frame_times(a);
 

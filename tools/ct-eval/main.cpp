@@ -28,7 +28,7 @@ constexpr const char* kTool = "ct-eval";
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
-  const CompatibleMesh mesh = read_compatible_mesh_file(a.input, &provenance);
+  const CompatibleMesh mesh = read_compatible_mesh_file(a.input, &provenance, kTool);
   refuse_holes(mesh, input_name(a.input), kTool);
   const std::string name = input_name(a.input);
   MeshEvaluation e = evaluate_mesh(mesh, a.evaluation);

@@ -72,7 +72,7 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
 int run(Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
-  const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance);
+  const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance, kTool);
   refuse_holes(input, input_name(a.input), kTool);
   const std::string name = input_name(a.input);
   if (!input.layers.empty()) {

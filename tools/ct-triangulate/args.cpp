@@ -18,6 +18,11 @@ void add_args(CLI::App& app, Args& a) {
       ->type_name("FILE")
       ->required()
       ->check(input_file());
+  app.add_option("MORE", a.more,
+                 "Further shapes: SOURCE TARGET MORE... is a keyframe sequence triangulated as "
+                 "one mesh (polygon JSON or silhouette images)")
+      ->type_name("FILE")
+      ->check(input_file());
   app.add_option("-o,--output", a.output, "Compatible-mesh JSON to write (- is stdout)")
       ->type_name("FILE")
       ->capture_default_str()
@@ -83,8 +88,22 @@ void add_args(CLI::App& app, Args& a) {
       "Also check the mesh as re-read from its JSON text (it is always checked in memory)");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a] {
-    require_one_dash(Dash::stdin_input, "SOURCE, TARGET, --anchors, --source-image, --target-image",
-                     {a.source, a.target, a.anchors, a.source_image, a.target_image});
+    std::vector<std::string> inputs = {a.source, a.target, a.anchors, a.source_image,
+                                       a.target_image};
+    inputs.insert(inputs.end(), a.more.begin(), a.more.end());
+    require_one_dash(Dash::stdin_input,
+                     "SOURCE, TARGET, MORE, --anchors, --source-image, --target-image", inputs);
+    if (!a.more.empty()) {  // a keyframe sequence writes the mesh JSON and the report, for now
+      for (const auto& [option, value] :
+           {std::make_pair("--obj", a.obj_prefix), std::make_pair("--picture", a.picture),
+            std::make_pair("--anchors", a.anchors)}) {
+        if (!value.empty()) {
+          throw CLI::ValidationError(option,
+                                     "needs exactly two shapes (not yet for keyframe "
+                                     "sequences)");
+        }
+      }
+    }
     if ((!a.source_image.empty() || !a.target_image.empty()) && a.obj_prefix.empty()) {
       throw CLI::ValidationError("--source-image", "needs --obj");
     }

@@ -4,6 +4,7 @@
 /// ct-triangulate's command line (docs/man/ct-triangulate.md), separate from main.cpp so that
 /// tests/tools/ct_triangulate_args_test.cpp can parse argument lists without running the tool.
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -13,9 +14,10 @@
 namespace morphkit::tools::ct_triangulate {
 
 struct Args {
-  std::string source;        ///< SOURCE: polygon JSON, silhouette image, or "-" (stdin, JSON)
-  std::string target;        ///< TARGET: same kinds; at most one input is "-"
-  std::string output = "-";  ///< -o: compatible-mesh JSON; "-" is stdout
+  std::string source;             ///< SOURCE: polygon JSON, silhouette image, or "-" (stdin, JSON)
+  std::string target;             ///< TARGET: same kinds; at most one input is "-"
+  std::vector<std::string> more;  ///< MORE...: further shapes of a keyframe sequence (K > 2)
+  std::string output = "-";       ///< -o: compatible-mesh JSON; "-" is stdout
   std::string obj_prefix;    ///< --obj: PREFIX_source.obj and PREFIX_target.obj; "" writes none
   bool pixel_frame = false;  ///< --pixel-frame: OBJ files keep a silhouette's y-down pixels
   std::string source_image;  ///< --source-image: texture named by the source OBJ; "" none

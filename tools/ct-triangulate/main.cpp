@@ -20,6 +20,7 @@
 #include "tools/common/run_tool.h"
 #include "tools/common/warn_degenerate_triangles.h"
 #include "tools/ct-triangulate/args.h"
+#include "tools/ct-triangulate/keyframe_sequence.h"
 #include "tools/ct-triangulate/shape_pair.h"
 #include "tools/ct-triangulate/write_obj_pair.h"
 
@@ -59,6 +60,7 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
 
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
+  if (!a.more.empty()) return run_keyframe_sequence(a, log);
   const ShapePair shapes = read_shape_pair(a, log);
   const PolygonInput &src = shapes.source, &tgt = shapes.target;
   log.info("read " + std::to_string(src.polygon.rows()) + " and " +
@@ -124,6 +126,8 @@ int main(int argc, char** argv) {
   using namespace morphkit::tools::ct_triangulate;
   Args args;
   return morphkit::tools::run_tool(
-      kTool, "Compatible triangulation of two shapes (polygons with holes, or silhouettes)", argc,
-      argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
+      kTool,
+      "Compatible triangulation of two shapes (polygons with holes, or silhouettes), or of a "
+      "keyframe sequence of more",
+      argc, argv, [&](CLI::App& app) { add_args(app, args); }, [&] { return run(args); });
 }

@@ -4,11 +4,11 @@
 #include <algorithm>
 
 #include "core/errors.h"
-#include "core/geometry/polygon_with_holes_problem.h"
-#include "core/geometry/validate_polygon.h"
+#include "core/geometry/polygon.h"
 #include "formats/json_anchors.h"
 #include "tools/common/input_context.h"
 #include "tools/ct-triangulate/hole_correspondence.h"
+#include "tools/ct-triangulate/read_shape.h"
 
 namespace morphkit::tools::ct_triangulate {
 namespace {
@@ -34,17 +34,6 @@ Correspondence correspond(const Points2& P, const Points2& Q, const Args& a) {
                        "the boundaries automatically)");
   }
   return Correspondence{P, Q, "identity"};
-}
-
-PolygonInput read_shape(const std::string& file, const Args& a, const Log& log) {
-  PolygonInput in = read_polygon(file, a.silhouette);
-  for (const std::string& note : in.notes) log.warn(file + ": " + note);
-  if (in.holes.empty()) {
-    validate_polygon(in.polygon, file);
-  } else if (const auto problem = polygon_with_holes_problem({in.polygon, in.holes})) {
-    throw InvalidInput(file + ": " + *problem);
-  }
-  return in;
 }
 
 }  // namespace
