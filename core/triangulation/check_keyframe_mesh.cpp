@@ -8,8 +8,8 @@ namespace morphkit {
 MeshValidity check_keyframe_mesh(const KeyframeMesh& mesh) {
   const int count = static_cast<int>(mesh.shapes.size());
   if (count < 2) {
-    return {false, "a keyframe mesh needs at least 2 shapes, this one has " +
-                       std::to_string(count)};
+    return {false,
+            "a keyframe mesh needs at least 2 shapes, this one has " + std::to_string(count)};
   }
   for (int k = 1; k < count; ++k) {
     MeshValidity v = check_compatible_mesh(mesh.pair(0, k));

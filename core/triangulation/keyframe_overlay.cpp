@@ -65,6 +65,30 @@ int fan_corner(const std::vector<int>& loop, const std::vector<Points2>& shapes)
   return -1;
 }
 
+// The outer loop of the triangles in the order of `input` (the pairwise meshes' boundary): the
+// same input vertices, with any point that split a boundary edge in between.
+std::vector<int> boundary_loop(const Triangles& F, const std::vector<int>& input) {
+  std::set<std::pair<int, int>> directed;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    for (int e = 0; e < 3; ++e) directed.insert({F(f, e), F(f, (e + 1) % 3)});
+  }
+  std::map<int, int> next;
+  for (const auto& [a, b] : directed) {
+    if (!directed.count({b, a})) next[a] = b;
+  }
+  std::vector<int> loop = {input[0]};
+  for (std::size_t guard = 0; guard <= next.size(); ++guard) {
+    const auto it = next.find(loop.back());
+    if (it == next.end() || it->second == input[0]) break;
+    loop.push_back(it->second);
+  }
+  // The triangles run counter-clockwise; clockwise input keeps its order: the reverse.
+  const auto second = std::find(loop.begin(), loop.end(), input[1]);
+  const auto last = std::find(loop.begin(), loop.end(), input.back());
+  if (last < second) std::reverse(loop.begin() + 1, loop.end());
+  return loop;
+}
+
 }  // namespace
 
 KeyframeMesh keyframe_overlay(const std::vector<CompatibleMesh>& pairs,
@@ -85,7 +109,7 @@ KeyframeMesh keyframe_overlay(const std::vector<CompatibleMesh>& pairs,
   for (int i = 0; i < n; ++i) points.push_back(row(first.source, i));
   std::map<std::pair<double, double>, int> index;
   for (int i = 0; i < n; ++i) index[{points[i].x(), points[i].y()}] = i;
-  std::vector<std::vector<int>> global(pairs.size());  // global id of each mesh row
+  std::vector<std::vector<int>> global(pairs.size());     // global id of each mesh row
   std::vector<std::map<int, int>> own_row(pairs.size());  // mesh rows of global ids
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Points2& S = pairs[k].source;
@@ -120,8 +144,8 @@ KeyframeMesh keyframe_overlay(const std::vector<CompatibleMesh>& pairs,
     mesh.shapes[0].row(v) = p.transpose();
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto own = own_row[k].find(static_cast<int>(v));
-      const Vec2 q = own != own_row[k].end() ? row(pairs[k].target, own->second)
-                                             : map_through(pairs[k], p);
+      const Vec2 q =
+          own != own_row[k].end() ? row(pairs[k].target, own->second) : map_through(pairs[k], p);
       mesh.shapes[k + 1].row(v) = q.transpose();
     }
   }
@@ -158,7 +182,7 @@ KeyframeMesh keyframe_overlay(const std::vector<CompatibleMesh>& pairs,
   for (std::size_t f = 0; f < triangles.size(); ++f) {
     for (int e = 0; e < 3; ++e) mesh.triangles(static_cast<Eigen::Index>(f), e) = triangles[f][e];
   }
-  mesh.boundary = first.boundary;
+  mesh.boundary = boundary_loop(mesh.triangles, first.boundary);
   mesh.num_input_vertices = n;
   if (stats) {
     stats->pair_steiner = static_cast<int>(points.size()) - n;

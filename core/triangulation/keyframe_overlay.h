@@ -11,10 +11,10 @@ namespace morphkit {
 
 /// What keyframe_overlay() added, for reports.
 struct KeyframeOverlayStats {
-  int pair_steiner = 0;        ///< Steiner points of the pairwise meshes, summed (shared ones once)
-  int crossings = 0;           ///< points where edges of two pairwise meshes cross
-  int centre_points = 0;       ///< face centroids added to fan faces that no corner could fan
-  int faces = 0;               ///< faces of the overlay
+  int pair_steiner = 0;   ///< Steiner points of the pairwise meshes, summed (shared ones once)
+  int crossings = 0;      ///< points where edges of two pairwise meshes cross
+  int centre_points = 0;  ///< face centroids added to fan faces that no corner could fan
+  int faces = 0;          ///< faces of the overlay
 };
 
 /// Overlays compatible meshes of (P_0, P_k), k = 1..K-1, in P_0's plane and makes one mesh of

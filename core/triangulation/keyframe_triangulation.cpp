@@ -21,32 +21,53 @@ KeyframeMesh keyframe_triangulation(const std::vector<Points2>& shapes,
                          " vertices, shape 0 has " + std::to_string(shapes[0].rows()));
     }
   }
-  KeyframeTriangulationStats local;
-  std::vector<CompatibleMesh> pairs;
-  for (int k = 1; k < count; ++k) {
-    CompatibleTriangulationOptions o = options;
-    if (options.progress) {
-      const double share = 1.0 / (count - 1), done = share * (k - 1);
-      o.progress = [&options, share, done](double f) { options.progress(done + share * f); };
+  // Each shape in turn is the hub of the pairwise meshes until the overlay is valid (rounding
+  // can leave a sliver inverted for one hub and not for another).
+  std::string problem;
+  for (int hub = 0; hub < count; ++hub) {
+    KeyframeTriangulationStats local;
+    std::vector<CompatibleMesh> pairs;
+    for (int k = 0; k < count; ++k) {
+      if (k == hub) continue;
+      CompatibleTriangulationOptions o = options;
+      if (options.progress && hub == 0) {
+        const double share = 1.0 / (count - 1), done = share * static_cast<double>(pairs.size());
+        o.progress = [&options, share, done](double f) { options.progress(done + share * f); };
+      } else {
+        o.progress = nullptr;  // a retry reports nothing: the fraction already reached 1
+      }
+      CompatibleTriangulationStats pair_stats;
+      try {
+        pairs.push_back(compatible_triangulation(shapes[hub], shapes[k], o, &pair_stats));
+      } catch (const InvalidInput& e) {
+        if (count == 2) throw;
+        throw InvalidInput("shape " + std::to_string(k) + ": " + e.what());
+      }
+      local.pairs.push_back(pair_stats);
     }
-    CompatibleTriangulationStats pair_stats;
-    try {
-      pairs.push_back(compatible_triangulation(shapes[0], shapes[k], o, &pair_stats));
-    } catch (const InvalidInput& e) {
-      if (count == 2) throw;
-      throw InvalidInput("shape " + std::to_string(k) + ": " + e.what());
+    if (count == 2) {
+      if (stats) *stats = local;
+      return KeyframeMesh::from_pair(pairs[0]);
     }
-    local.pairs.push_back(pair_stats);
+    KeyframeMesh mesh = keyframe_overlay(pairs, &local.overlay);
+    // Back to input order: the hub's shape is shapes[0] of the overlay.
+    std::vector<Points2> ordered(static_cast<std::size_t>(count));
+    for (int k = 0, j = 1; k < count; ++k) {
+      ordered[static_cast<std::size_t>(k)] = std::move(mesh.shapes[k == hub ? 0 : j++]);
+    }
+    mesh.shapes = std::move(ordered);
+    const MeshValidity validity = check_keyframe_mesh(mesh);
+    if (validity.ok) {
+      local.hub = hub;
+      if (stats) *stats = local;
+      return mesh;
+    }
+    if (hub == 0) problem = validity.problem;
   }
-  if (stats) *stats = local;
-  if (count == 2) return KeyframeMesh::from_pair(pairs[0]);
-
-  KeyframeMesh mesh = keyframe_overlay(pairs, stats ? &stats->overlay : nullptr);
-  const MeshValidity validity = check_keyframe_mesh(mesh);
-  if (!validity.ok) {
-    throw SolverError("keyframe triangulation: the overlaid mesh is invalid: " + validity.problem);
-  }
-  return mesh;
+  throw SolverError(
+      "keyframe triangulation: the overlaid mesh is invalid for every choice of "
+      "hub shape; with shape 0: " +
+      problem);
 }
 
 }  // namespace morphkit

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -65,6 +66,35 @@ SegmentOverlay segment_overlay(const std::vector<Vec2>& points,
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return xmin(a) < xmin(b) || (xmin(a) == xmin(b) && a < b);
   });
+  // Points on a grid of cell eps: a crossing within eps of a point already there (an input point
+  // or an earlier crossing: three segments crossing at one point, up to rounding) is that point.
+  std::map<std::pair<long long, long long>, std::vector<int>> grid;
+  const auto cell = [&](const Vec2& p) {
+    return std::make_pair(static_cast<long long>(std::floor((p.x() - lo.x()) / eps)),
+                          static_cast<long long>(std::floor((p.y() - lo.y()) / eps)));
+  };
+  for (std::size_t v = 0; v < P.size() && eps > 0.0; ++v)
+    grid[cell(P[v])].push_back(static_cast<int>(v));
+  const auto point_at = [&](const Vec2& p) {
+    if (eps > 0.0) {
+      const auto [cx, cy] = cell(p);
+      for (long long gx = cx - 1; gx <= cx + 1; ++gx) {
+        for (long long gy = cy - 1; gy <= cy + 1; ++gy) {
+          const auto it = grid.find({gx, gy});
+          if (it == grid.end()) continue;
+          for (const int v : it->second) {
+            if ((P[static_cast<std::size_t>(v)] - p).norm() <= eps) return v;
+          }
+        }
+      }
+    }
+    const int x = static_cast<int>(P.size());
+    P.push_back(p);
+    if (eps > 0.0) grid[cell(p)].push_back(x);
+    ++out.crossings;
+    return x;
+  };
+
   // Calls visit(s, u) for every pair of segments whose bounding boxes (grown by eps) overlap.
   const auto close_pairs = [&](const auto& visit) {
     for (std::size_t i = 0; i < ns; ++i) {
@@ -130,13 +160,10 @@ SegmentOverlay segment_overlay(const std::vector<Vec2>& points,
     if (touch || a == c || a == d || b == c || b == d) return;
     if (o_c * o_d < 0 && o_a * o_b < 0) {
       const double oa = orient2(C, D, A), ob = orient2(C, D, B);
-      const double oc = orient2(A, B, C), od = orient2(A, B, D);
-      const double t = oa / (oa - ob), w = oc / (oc - od);  // both in (0, 1): signs differ
-      const int x = static_cast<int>(P.size());
-      P.push_back(A + t * (B - A));
-      ++out.crossings;
-      splits[s].push_back({t, x});
-      splits[u].push_back({w, x});
+      const double t = oa / (oa - ob);  // in (0, 1): the signs differ
+      const int x = point_at(A + t * (B - A));
+      splits[s].push_back({parameter(A, B, P[static_cast<std::size_t>(x)]), x});
+      splits[u].push_back({parameter(C, D, P[static_cast<std::size_t>(x)]), x});
     }
   });
 

@@ -16,8 +16,8 @@ struct SegmentOverlay {
   /// the bounded faces: vertex loops (indices into points), counter-clockwise, each with positive
   /// signed area (in doubles); every vertex lying on a face's side is in its loop
   std::vector<std::vector<int>> faces;
-  int crossings = 0;           ///< points added at proper crossings
-  int unbounded_faces = 0;     ///< faces traced with non-positive area (1 for a connected overlay)
+  int crossings = 0;        ///< points added at proper crossings
+  int unbounded_faces = 0;  ///< faces traced with non-positive area (1 for a connected overlay)
 };
 
 /// Distance, relative to the diagonal of the points' bounding box, within which an end of one
@@ -28,7 +28,8 @@ constexpr double kOnSegmentTolerance = 1e-9;
 /// Overlays segments between points: segments are split at every end of another segment that
 /// lies on them (exact orientation tests, so touching and collinear overlaps are found exactly;
 /// an end within kOnSegmentTolerance of a segment, and farther from its ends, also counts) and at
-/// every proper crossing (a new point, computed in doubles), the pieces are merged (a
+/// every proper crossing (a new point, computed in doubles, unless a point within the tolerance is
+/// already there: then the segments pass through that one), the pieces are merged (a
 /// piece shared by two segments is one edge) and the faces of the planar graph are traced with
 /// the edges around each vertex in angular order.
 /// @param[in] points    distinct points (no two equal)
