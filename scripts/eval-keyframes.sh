@@ -92,9 +92,10 @@ for name in ("random", "kimia"):
     if not group:
         continue
     ok = [r for r in group if r[3] == "0"]
-    steiner, angle, per_shape = [], [], []
+    steiner, angle, per_shape, degenerate = [], [], [], 0
     for r in ok:
         rep = json.load(open(os.path.join(work, r[1] + ".report.json")))
+        degenerate += any(rep[f"shape_{k}"]["degenerate_triangles"] > 0 for k in range(rep["shapes"]))
         steiner.append(rep["steiner_points"])
         angle.append(rep["min_angle"])
         per_shape.append(rep["steiner_points"] / max(1, rep["correspondence"]["vertices"]))
@@ -104,6 +105,8 @@ for name in ("random", "kimia"):
               f"per input vertex: median {q(per_shape, .5):.2f}, max {max(per_shape):.2f}")
         print(f"  smallest angle over all K (degrees): median {q(angle, .5):.3g}, "
               f"p10 {q(angle, .1):.3g}, min {min(angle):.3g}")
+        print(f"  sequences with a triangle positive only in exact arithmetic in some shape: "
+              f"{degenerate} of {len(ok)}")
     for r in group:
         if r[3] != "0":
             err = open(os.path.join(work, r[1] + ".err")).read().strip().splitlines()

@@ -131,8 +131,8 @@ int run_keyframe_sequence(const Args& a, const Log& log) {
   r.set("stats.overlay_crossings", stats.overlay.crossings);
   r.set("stats.overlay_centre_points", stats.overlay.centre_points);
   r.set("seconds", seconds.count());
-  log.info("valid mesh of " + std::to_string(count) + " shapes: " +
-           std::to_string(mesh.shapes[0].rows()) + " vertices, " +
+  log.info("valid mesh of " + std::to_string(count) +
+           " shapes: " + std::to_string(mesh.shapes[0].rows()) + " vertices, " +
            std::to_string(mesh.triangles.rows()) + " triangles, smallest angle " +
            std::to_string(min_angle) + " degrees");
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// ct-triangulate SOURCE TARGET MORE...: one compatible mesh of a keyframe sequence of K > 2 shapes.
+/// ct-triangulate SOURCE TARGET MORE...: one compatible mesh of a keyframe sequence of K > 2
+/// shapes.
 #include <string>
 #include <vector>
 
@@ -14,10 +15,10 @@ namespace morphkit::tools::ct_triangulate {
 
 /// The K shapes as read and with corresponding vertices.
 struct ShapeSequence {
-  std::vector<std::string> files;  ///< SOURCE, TARGET, MORE... in order
+  std::vector<std::string> files;    ///< SOURCE, TARGET, MORE... in order
   std::vector<PolygonInput> inputs;  ///< as read (notes already printed)
-  std::vector<Points2> shapes;     ///< K polygons with N corresponding rows each
-  std::string method;              ///< "identity" or "automatic"
+  std::vector<Points2> shapes;       ///< K polygons with N corresponding rows each
+  std::string method;                ///< "identity" or "automatic"
 };
 
 /// Reads every shape (read_shape()), refuses holes (exit 3, naming the file), and makes the

@@ -5,22 +5,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "core/triangulation/check_helpers.h"
+#include "core/triangulation/keyframe_helpers.h"
 
-namespace {
-
-morphkit::KeyframeMesh triangle_sequence() {
-  morphkit::KeyframeMesh k;
-  k.shapes = {morphkit::test::polygon({0, 0, 1, 0, 0, 1}), morphkit::test::polygon({0, 0, 2, 0, 0, 2}),
-              morphkit::test::polygon({0, 0, 3, 0, 0, 3})};
-  k.triangles.resize(1, 3);
-  k.triangles << 0, 1, 2;
-  k.boundary = {0, 1, 2};
-  k.num_input_vertices = 3;
-  return k;
-}
-
-}  // namespace
+using morphkit::test::triangle_sequence;
 
 TEST_CASE("check_keyframe_mesh: valid, and a flipped triangle in the last shape is found",
           "[keyframe]") {
@@ -36,8 +23,7 @@ TEST_CASE("check_keyframe_mesh: valid, and a flipped triangle in the last shape 
   CHECK(morphkit::check_keyframe_mesh(k).problem.rfind("shapes 0 and 1: ", 0) == 0);
 }
 
-TEST_CASE("check_keyframe_mesh: K = 2 is check_compatible_mesh(), fewer is refused",
-          "[keyframe]") {
+TEST_CASE("check_keyframe_mesh: K = 2 is check_compatible_mesh(), fewer is refused", "[keyframe]") {
   morphkit::KeyframeMesh k = triangle_sequence();
   k.shapes.pop_back();
   k.shapes[1](1, 0) = -2.0;

@@ -5,16 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include "core/errors.h"
-#include "core/triangulation/check_helpers.h"
+#include "core/triangulation/keyframe_helpers.h"
 
 TEST_CASE("KeyframeMesh: pair() and from_pair() keep triangles, loops and shapes", "[keyframe]") {
-  morphkit::KeyframeMesh k;
-  k.shapes = {morphkit::test::polygon({0, 0, 1, 0, 0, 1}), morphkit::test::polygon({0, 0, 2, 0, 0, 2}),
-              morphkit::test::polygon({0, 0, 3, 0, 0, 3})};
-  k.triangles.resize(1, 3);
-  k.triangles << 0, 1, 2;
-  k.boundary = {0, 1, 2};
-  k.num_input_vertices = 3;
+  const morphkit::KeyframeMesh k = morphkit::test::triangle_sequence();
   const morphkit::CompatibleMesh p = k.pair(2, 1);
   CHECK(p.source == k.shapes[2]);
   CHECK(p.target == k.shapes[1]);

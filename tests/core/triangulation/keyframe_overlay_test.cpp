@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include "core/errors.h"
-#include "core/triangulation/check_keyframe_mesh.h"
 #include "core/triangulation/check_helpers.h"
+#include "core/triangulation/check_keyframe_mesh.h"
 
 namespace {
 
@@ -39,8 +39,8 @@ TEST_CASE("keyframe_overlay: two diagonals of a square cross at one shared Stein
   const Points2 q1 = morphkit::test::polygon({0, 0, 2, 0, 2, 2, 1.5, 0.5});
   const Points2 q2 = morphkit::test::polygon({0, 0, 2, 0, 0.5, 0.5, 0, 2});
   morphkit::KeyframeOverlayStats stats;
-  const KeyframeMesh mesh = morphkit::keyframe_overlay(
-      {square_pair(false, q1), square_pair(true, q2)}, &stats);
+  const KeyframeMesh mesh =
+      morphkit::keyframe_overlay({square_pair(false, q1), square_pair(true, q2)}, &stats);
   CHECK(stats.crossings == 1);
   CHECK(stats.pair_steiner == 0);
   CHECK(stats.centre_points == 0);

@@ -10,29 +10,18 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "core/triangulation/check_keyframe_mesh.h"
 #include "core/triangulation/check_helpers.h"
+#include "core/triangulation/check_keyframe_mesh.h"
 #include "support/test_polygons.h"
 
 namespace {
 
 using morphkit::check_keyframe_mesh;
 using morphkit::InvalidInput;
+using morphkit::keyframe_triangulation;
 using morphkit::KeyframeMesh;
 using morphkit::KeyframeTriangulationStats;
-using morphkit::keyframe_triangulation;
 using morphkit::Points2;
-
-Points2 family_polygon(int family, int n, std::uint64_t seed) {
-  switch (family % 3) {
-    case 0:
-      return morphkit::test::random_star(n, seed);
-    case 1:
-      return morphkit::test::random_spiky(n, seed);
-    default:
-      return morphkit::test::random_spiral_or_comb(n, seed);
-  }
-}
 
 // Sequence i: 3 to 5 shapes of 8 to 40 vertices, consecutive shapes from different families.
 std::vector<Points2> random_sequence(int i, std::string* label) {
@@ -43,7 +32,10 @@ std::vector<Points2> random_sequence(int i, std::string* label) {
   *label = s.str();
   std::vector<Points2> shapes;
   for (int k = 0; k < count; ++k) {
-    shapes.push_back(family_polygon(i + k, n, static_cast<std::uint64_t>(100 * i + k + 1)));
+    // random_polygon() picks the family by seed % 3: consecutive shapes differ.
+    const int family = (i + k) % 3;
+    shapes.push_back(morphkit::test::random_polygon(
+        n, static_cast<std::uint64_t>(3 * (100 * i + k + 1) + family)));
   }
   return shapes;
 }
@@ -88,8 +80,7 @@ TEST_CASE("keyframe_triangulation: random sequences of 3 to 5 shapes are valid i
   CHECK(crossings > 0);  // the overlay really had crossing edges to split
 }
 
-TEST_CASE("keyframe_triangulation: a looped sequence A B C A and clockwise input",
-          "[keyframe]") {
+TEST_CASE("keyframe_triangulation: a looped sequence A B C A and clockwise input", "[keyframe]") {
   const Points2 a = morphkit::test::random_star(20, 7);
   const Points2 b = morphkit::test::random_spiky(20, 8);
   const Points2 c = morphkit::test::random_spiral_or_comb(20, 9);

@@ -61,13 +61,22 @@ TEST_CASE("segment_overlay: an end on another segment and a collinear overlap sp
 
 TEST_CASE("segment_overlay: a fan of chords crossing one segment", "[overlay]") {
   // Horizontal segment 0-1 crossed by 3 vertical ones: 3 crossings, faces tile the bounding box.
-  const std::vector<Vec2> p = {{0, 1}, {4, 1}, {1, 0}, {1, 2}, {2, 0}, {2, 2}, {3, 0}, {3, 2},
-                               {0, 0}, {4, 0}, {4, 2}, {0, 2}};
+  const std::vector<Vec2> p = {{0, 1}, {4, 1}, {1, 0}, {1, 2}, {2, 0}, {2, 2},
+                               {3, 0}, {3, 2}, {0, 0}, {4, 0}, {4, 2}, {0, 2}};
   std::vector<std::array<int, 2>> s = {{0, 1}, {2, 3}, {4, 5}, {6, 7}};
   // The box: bottom 8-2-4-6-9, right 9-1-10, top 10-7-5-3-11, left 11-0-8.
-  for (const auto& e : std::vector<std::array<int, 2>>{{8, 2}, {2, 4}, {4, 6}, {6, 9}, {9, 1},
-                                                        {1, 10}, {10, 7}, {7, 5}, {5, 3},
-                                                        {3, 11}, {11, 0}, {0, 8}}) {
+  for (const auto& e : std::vector<std::array<int, 2>>{{8, 2},
+                                                       {2, 4},
+                                                       {4, 6},
+                                                       {6, 9},
+                                                       {9, 1},
+                                                       {1, 10},
+                                                       {10, 7},
+                                                       {7, 5},
+                                                       {5, 3},
+                                                       {3, 11},
+                                                       {11, 0},
+                                                       {0, 8}}) {
     s.push_back(e);
   }
   const SegmentOverlay o = segment_overlay(p, s);
