@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/triangulation/check_keyframe_mesh.h"
+#include "core/triangulation/remove_steiner_vertices.h"
 
 namespace morphkit {
 
@@ -59,8 +60,13 @@ KeyframeMesh keyframe_triangulation(const std::vector<Points2>& shapes,
     const MeshValidity validity = check_keyframe_mesh(mesh);
     if (validity.ok) {
       local.hub = hub;
+      KeyframeMesh cleaned = remove_steiner_vertices(mesh, &local.removed_steiner);
+      if (!check_keyframe_mesh(cleaned).ok) {  // never expected: keep the valid overlay
+        cleaned = std::move(mesh);
+        local.removed_steiner = 0;
+      }
       if (stats) *stats = local;
-      return mesh;
+      return cleaned;
     }
     if (hub == 0) problem = validity.problem;
   }

@@ -16,6 +16,7 @@ struct KeyframeTriangulationStats {
   std::vector<CompatibleTriangulationStats> pairs;
   KeyframeOverlayStats overlay;  ///< zero for K = 2
   int hub = 0;                   ///< the shape the pairwise meshes share (see below)
+  int removed_steiner = 0;       ///< overlay vertices removed by remove_steiner_vertices()
 };
 
 /// One compatible triangulation of K >= 2 simple polygons with corresponding vertices. K = 2 is
@@ -24,7 +25,8 @@ struct KeyframeTriangulationStats {
 /// the hub P_h (keyframe_overlay(): the common refinement, mapped into every P_k piecewise
 /// linearly, each face triangulated identically in all K), then the result is checked
 /// (check_keyframe_mesh()). The hub is shape 0, or when rounding leaves that overlay invalid the
-/// next shape that gives a valid one (stats->hub).
+/// next shape that gives a valid one (stats->hub). Then Steiner points that every shape can do
+/// without are removed (remove_steiner_vertices()), the result checked again.
 /// @param[in] shapes  K polygons, each #N by 2 and simple, all of one orientation; row i of each
 ///   corresponds to row i of the others.
 /// @param[in] options  passed to every pairwise triangulation; options.progress sees the fraction

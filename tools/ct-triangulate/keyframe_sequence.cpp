@@ -130,6 +130,7 @@ int run_keyframe_sequence(const Args& a, const Log& log) {
   r.set("stats.pairwise_steiner", pair_steiner);
   r.set("stats.overlay_crossings", stats.overlay.crossings);
   r.set("stats.overlay_centre_points", stats.overlay.centre_points);
+  r.set("stats.removed_steiner", stats.removed_steiner);
   r.set("seconds", seconds.count());
   log.info("valid mesh of " + std::to_string(count) +
            " shapes: " + std::to_string(mesh.shapes[0].rows()) + " vertices, " +
