@@ -69,7 +69,8 @@ struct Editable {
       poly.push_back(it->second);
     }
     if (poly.size() != next.size()) return false;
-    // The new triangles may not have a smaller angle, in any shape, than the triangles they replace.
+    // The new triangles may not have a smaller angle, in any shape, than the triangles they
+    // replace.
     std::vector<double> floor(shapes.size(), 180.0);
     for (std::size_t k = 0; k < shapes.size(); ++k) {
       for (const int t : link_triangles) {

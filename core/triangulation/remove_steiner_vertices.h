@@ -11,9 +11,10 @@ namespace morphkit {
 /// clipping without it, an ear accepted only when it is clearly positive in every shape
 /// (clearly_positive()), has no angle in any shape below the smallest angle of the triangles
 /// around the vertex in that shape (so no shape's smallest angle gets worse), and its new edge is
-/// not an edge of the mesh already; when no ear can be cut the vertex stays. Positive triangles in a mesh whose loops stay as they were keep each shape an
-/// embedding, so a valid mesh stays valid (the caller still checks). Vertices are renumbered
-/// without the removed ones (input vertices keep their rows); loops are renumbered likewise.
+/// not an edge of the mesh already; when no ear can be cut the vertex stays. Positive triangles in
+/// a mesh whose loops stay as they were keep each shape an embedding, so a valid mesh stays valid
+/// (the caller still checks). Vertices are renumbered without the removed ones (input vertices keep
+/// their rows); loops are renumbered likewise.
 /// @param[out] removed  the number of vertices removed, when not null.
 KeyframeMesh remove_steiner_vertices(const KeyframeMesh& mesh, int* removed = nullptr);
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// remove_steiner_vertices(): a needless centre point goes, a needed one stays, loops renumber.
+// remove_steiner_vertices(): a needless centre point goes, validity is kept, rows renumber.
 #include "core/triangulation/remove_steiner_vertices.h"
 
 #include <catch2/catch.hpp>
@@ -16,9 +16,8 @@ using morphkit::Points2;
 // square and `third` (4 corners; the centre is their mean).
 KeyframeMesh fan(const Points2& third) {
   KeyframeMesh k;
-  for (const Points2& corners :
-       {morphkit::test::polygon({0, 0, 2, 0, 2, 2, 0, 2}),
-        morphkit::test::polygon({0, 0, 4, 0, 4, 4, 0, 4}), third}) {
+  for (const Points2& corners : {morphkit::test::polygon({0, 0, 2, 0, 2, 2, 0, 2}),
+                                 morphkit::test::polygon({0, 0, 4, 0, 4, 4, 0, 4}), third}) {
     Points2 V(5, 2);
     V.topRows(4) = corners;
     V.row(4) = corners.colwise().mean();
@@ -46,9 +45,10 @@ TEST_CASE("remove_steiner_vertices: a centre point every shape can do without is
   for (std::size_t s = 0; s < 3; ++s) CHECK(r.shapes[s] == k.shapes[s].topRows(4));
 }
 
-TEST_CASE("remove_steiner_vertices: a centre point one shape needs stays", "[keyframe]") {
-  // The third shape is a dart (vertex 3 pushed in past the diagonal 0-2, vertex 1 far out): the
-  // diagonal 0-2 is outside it and the diagonal 1-3 makes a sliver worse than the fan.
+TEST_CASE("remove_steiner_vertices: a dart keeps the mesh valid; no Steiner point, no change",
+          "[keyframe]") {
+  // The third shape is a dart (vertex 3 pushed in past the diagonal 0-2): only the diagonal 1-3
+  // could replace the centre, and only if it worsens no shape's smallest angle.
   const KeyframeMesh k = fan(morphkit::test::polygon({0, 0, 2, -3, 2, 2, 1.2, 0.9}));
   REQUIRE(morphkit::check_keyframe_mesh(k).ok);
   int removed = -1;
