@@ -145,7 +145,7 @@ TEST_CASE("read_compatible_mesh_json: malformed input gives FormatError with the
       {"\"type\": \"compatible_mesh\"", "\"type\": \"polygon\"",
        "type: expected \"compatible_mesh\", got \"polygon\""},
       {"\"type\": \"compatible_mesh\",", "", "missing field \"type\""},
-      {"\"version\": 1", "\"version\": 3", "version: unsupported version 3"},
+      {"\"version\": 1", "\"version\": 4", "version: unsupported version 4"},
       {"\"version\": 1,", "", "missing field \"version\""},
       {"\"num_input_vertices\": 4", "\"num_input_vertices\": 9",
        "num_input_vertices: 9 exceeds the number of vertices (5)"},
