@@ -103,3 +103,13 @@ TEST_CASE("ct-triangulate args: OBJ frame and textures") {
   CHECK(a.image_frame == "128x128");
   CHECK(usage({kSquare, kQuad, "--target-image", s + "airplane_texture.png"}, "needs --obj") == "");
 }
+
+TEST_CASE("ct-triangulate args: MORE shapes make a keyframe sequence; pair-only outputs refused") {
+  const Args a = parse({kSquare, kQuad, kSquare, kQuad});
+  CHECK(a.more == std::vector<std::string>{kSquare, kQuad});
+  CHECK(parse({kSquare, kQuad}).more.empty());
+  CHECK(usage({kSquare, kQuad, kSquare, "--obj", "out/m"}, "--obj: needs exactly two shapes") ==
+        "");
+  CHECK(usage({kSquare, kQuad, kSquare, "--picture", "m.png"}, "--picture") == "");
+  CHECK(usage({"-", kQuad, "-"}, "-") == "");
+}

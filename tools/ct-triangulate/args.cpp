@@ -92,7 +92,10 @@ void add_args(CLI::App& app, Args& a) {
                                        a.target_image};
     inputs.insert(inputs.end(), a.more.begin(), a.more.end());
     require_one_dash(Dash::stdin_input,
-                     "SOURCE, TARGET, MORE, --anchors, --source-image, --target-image", inputs);
+                     a.more.empty()
+                         ? "SOURCE, TARGET, --anchors, --source-image, --target-image"
+                         : "SOURCE, TARGET, MORE, --anchors, --source-image, --target-image",
+                     inputs);
     if (!a.more.empty()) {  // a keyframe sequence writes the mesh JSON and the report, for now
       for (const auto& [option, value] :
            {std::make_pair("--obj", a.obj_prefix), std::make_pair("--picture", a.picture),
