@@ -24,7 +24,7 @@ namespace {
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
-  const CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance);
+  const CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance, kTool);
   const std::vector<double> times = frame_times(a);
 
   using Clock = std::chrono::steady_clock;

@@ -71,7 +71,7 @@ Report make_report(const Args& a, const MeshQuality& before, const CompatibleRef
 int run(Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
-  const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance);
+  const CompatibleMesh input = read_compatible_mesh_file(a.input, &provenance, kTool);
   const std::string name = input_name(a.input);
   if (!input.layers.empty()) {
     // Refinement changes the triangles, so per-triangle depth and parts would no longer apply.
