@@ -28,12 +28,10 @@ if [[ ! -d "$dir" ]]; then
   exit 0
 fi
 "$root/scripts/setup.sh"
-build="${MORPHKIT_BUILD_DIR:-build}"
-[[ "$build" = /* ]] || build="$root/$build"
-tool="$build/bin/ct-triangulate"
-
-work="$(mktemp -d "${TMPDIR:-/tmp}/eval-triangulate.XXXXXX")"
-if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
+source "$root/scripts/lib/eval-common.sh"
+tool="$bin/ct-triangulate"
+eval_require eval-triangulate "$tool"
+eval_work eval-triangulate "$keep"
 
 # Class pairs of the thesis; "<" keeps only x < y within one class.
 pairs=()
