@@ -14,6 +14,36 @@ namespace {
 constexpr double kSlack = 0.5;
 // A removal may change what removals within this many rings of the kept vertex can do.
 constexpr int kRings = 4;
+// The vertices within this many rings of the kept vertex move together to lift the angles a
+// removal left below a floor ...
+constexpr int kPolishRings = 3;
+// ... aiming this far above the floor (degrees), so that they do not stop just short of it.
+constexpr double kPolishMargin = 0.05;
+
+// Vertex w and the vertices within `rings` rings of it, ascending.
+std::vector<int> rings_around(const RefinementMesh& mesh, int w, int rings) {
+  std::vector<int> near = mesh.neighbours(w);
+  near.push_back(w);
+  for (int ring = 1; ring < rings; ++ring) {
+    for (const int x : std::vector<int>(near))
+      for (const int y : mesh.neighbours(x)) near.push_back(y);
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+  }
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  return near;
+}
+
+// Lifts the angles around w in each mesh below its floor by a joint move of the vertices near
+// w (RefinementSmoother::polish_interior() on that region).
+void polish_near(RefinementMesh& mesh, int w, const std::array<double, 2>& floor) {
+  const std::vector<int> region = rings_around(mesh, w, kPolishRings);
+  RefinementSmoother smoother(mesh);
+  for (int side = 0; side < 2; ++side)
+    if (mesh.min_angle(side) < floor[side])
+      smoother.polish_interior(side, std::min(floor[side] + kPolishMargin, 59.99), &region);
+}
 
 }  // namespace
 
@@ -57,6 +87,8 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
           w = trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]}, max_edge);
           if (w < 0) continue;
           RefinementSmoother(trial).improve_around(w, &flips, &moves);
+          if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1]))
+            polish_near(trial, w, floor);
           if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1])) continue;
           if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
           mesh = std::move(trial);
@@ -67,15 +99,7 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
         removed = true;
         pending[v] = pending[last];  // the last vertex took slot v
         pending.pop_back();
-        std::vector<int> near = mesh.neighbours(w);
-        near.push_back(w);
-        for (int ring = 0; ring < kRings; ++ring) {
-          std::sort(near.begin(), near.end());
-          near.erase(std::unique(near.begin(), near.end()), near.end());
-          for (const int x : std::vector<int>(near))
-            for (const int y : mesh.neighbours(x)) near.push_back(y);
-        }
-        for (const int x : near) pending[x] = 1;
+        for (const int x : rings_around(mesh, w, kRings + 1)) pending[x] = 1;
         break;
       }
     }

@@ -176,11 +176,15 @@ bool RefinementSmoother::replace_if_better(int side, std::vector<Vec2> moved) {
   return after > before && mesh_.set_positions(side, std::move(moved));
 }
 
-bool RefinementSmoother::polish_interior(int side, double goal_deg) {
+bool RefinementSmoother::polish_interior(int side, double goal_deg,
+                                         const std::vector<int>* region) {
   const auto& P = mesh_.positions(side);
   const int nv = mesh_.num_vertices(), inputs = mesh_.num_input_vertices();
+  std::vector<char> in_region(nv, region == nullptr);
+  if (region != nullptr)
+    for (const int v : *region) in_region[v] = 1;
   std::vector<bool> movable(nv);
-  for (int v = 0; v < nv; ++v) movable[v] = !mesh_.is_boundary_vertex(v);
+  for (int v = 0; v < nv; ++v) movable[v] = in_region[v] && !mesh_.is_boundary_vertex(v);
   // Boundary Steiner points (of every loop, holes included) slide along the input edge they lie
   // on, from its first corner (start) along slide, the vector to its second corner.
   std::vector<Vec2> slide(nv, Vec2::Zero());
@@ -189,7 +193,7 @@ bool RefinementSmoother::polish_interior(int side, double goal_deg) {
     const int n = static_cast<int>(boundary.size());
     for (int i = 0; i < n; ++i) {
       const int v = boundary[i];
-      if (v < inputs) continue;
+      if (v < inputs || !in_region[v]) continue;
       int j = i, k = i;
       while (boundary[j] >= inputs) j = (j + n - 1) % n;
       while (boundary[k] >= inputs) k = (k + 1) % n;
@@ -197,7 +201,11 @@ bool RefinementSmoother::polish_interior(int side, double goal_deg) {
       slide[v] = P[boundary[k]] - P[boundary[j]];
     }
   }
-  std::vector<Vec2> moved = polish_angles(mesh_.triangles(), P, movable, goal_deg, 60, slide);
+  // The triangles without a moving vertex keep their angles: they need no residuals.
+  std::vector<std::array<int, 3>> tris;
+  for (const auto& tri : mesh_.triangles())
+    if (in_region[tri[0]] || in_region[tri[1]] || in_region[tri[2]]) tris.push_back(tri);
+  std::vector<Vec2> moved = polish_angles(tris, P, movable, goal_deg, 60, slide);
   for (int v = 0; v < nv; ++v) {
     if (start[v] < 0 || moved[v] == P[v]) continue;
     const Vec2 c0 = P[start[v]], d = slide[v];

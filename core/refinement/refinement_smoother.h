@@ -45,8 +45,10 @@ public:
   /// each boundary Steiner point sliding along the input edge it lies on (input vertices fixed),
   /// and keeps the result only if every triangle stays clearly positive, no boundary point comes
   /// closer than min_spacing() to its neighbour, and that mesh's smallest angle rises.
+  /// With `region` (vertex indices), only the free vertices in it move and only the triangles
+  /// around them count (a local joint step, e.g. after a removal); the checks are the same.
   /// @return whether it was kept.
-  bool polish_interior(int side, double goal_deg);
+  bool polish_interior(int side, double goal_deg, const std::vector<int>* region = nullptr);
 
 private:
   bool smooth_side(int side, int v);
