@@ -2,6 +2,7 @@
 #include "core/refinement/coarsen_compatible_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -35,13 +36,39 @@ std::vector<int> rings_around(const RefinementMesh& mesh, int w, int rings) {
   return near;
 }
 
-// Lifts the angles around w in each mesh below its floor by a joint move of the vertices near
-// w (RefinementSmoother::polish_interior() on that region).
-void polish_near(RefinementMesh& mesh, int w, const std::array<double, 2>& floor) {
-  const std::vector<int> region = rings_around(mesh, w, kPolishRings);
-  RefinementSmoother smoother(mesh);
+// Per mesh, the smallest angle of the triangles of `after` that differ from those of `before`
+// at the same index (other vertices, or a vertex moved; 180 when none does). The others keep
+// the angles they had, so this is all a trial made from a copy of `before` needs checking.
+std::array<double, 2> changed_min_angles(const RefinementMesh& before,
+                                         const RefinementMesh& after) {
+  std::array<double, 2> lowest{180.0, 180.0};
+  for (int t = 0; t < after.num_triangles(); ++t) {
+    const auto& tri = after.triangle(t);
+    bool same = t < before.num_triangles() && before.triangle(t) == tri;
+    for (int k = 0; k < 3 && same; ++k)
+      same = tri[k] < before.num_vertices() &&
+             before.position(0, tri[k]) == after.position(0, tri[k]) &&
+             before.position(1, tri[k]) == after.position(1, tri[k]);
+    if (same) continue;
+    for (int side = 0; side < 2; ++side)
+      lowest[side] = std::min(lowest[side], after.triangle_min_angle(side, t));
+  }
+  return lowest;
+}
+
+bool keeps(const std::array<double, 2>& angles, const std::array<double, 2>& floor) {
+  return angles[0] >= floor[0] && angles[1] >= floor[1];
+}
+
+// Lifts the angles around w of each mesh of `trial` (a copy of `before` after a removal) that
+// is below its floor by a joint move of the vertices near w (RefinementSmoother::
+// polish_interior() on that region).
+void polish_near(const RefinementMesh& before, RefinementMesh& trial, int w,
+                 const std::array<double, 2>& floor) {
+  const std::vector<int> region = rings_around(trial, w, kPolishRings);
+  RefinementSmoother smoother(trial);
   for (int side = 0; side < 2; ++side)
-    if (mesh.min_angle(side) < floor[side])
+    if (changed_min_angles(before, trial)[side] < floor[side])
       smoother.polish_interior(side, std::min(floor[side] + kPolishMargin, 59.99), &region);
 }
 
@@ -87,9 +114,8 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
           w = trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]}, max_edge);
           if (w < 0) continue;
           RefinementSmoother(trial).improve_around(w, &flips, &moves);
-          if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1]))
-            polish_near(trial, w, floor);
-          if (!(trial.min_angle(0) >= floor[0] && trial.min_angle(1) >= floor[1])) continue;
+          if (!keeps(changed_min_angles(mesh, trial), floor)) polish_near(mesh, trial, w, floor);
+          if (!keeps(changed_min_angles(mesh, trial), floor)) continue;
           if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
           mesh = std::move(trial);
         }

@@ -17,7 +17,36 @@
 #include "core/triangulation/mean_value_mapping.h"
 
 namespace morphkit {
-namespace {}  // namespace
+namespace {  // polish_angles() on the vertices of `tris` only, renumbered in their order (the same
+             // problem:
+// the others hold no unknown and no residual), so that a small region costs in its own size.
+std::vector<Vec2> polish_compact(const std::vector<std::array<int, 3>>& tris,
+                                 const std::vector<Vec2>& pos, const std::vector<bool>& movable,
+                                 double goal_deg, const std::vector<Vec2>& slide) {
+  std::vector<int> used;
+  for (const auto& tri : tris) used.insert(used.end(), tri.begin(), tri.end());
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  const auto local = [&](int v) {
+    return static_cast<int>(std::lower_bound(used.begin(), used.end(), v) - used.begin());
+  };
+  std::vector<std::array<int, 3>> local_tris;
+  for (const auto& [a, b, c] : tris) local_tris.push_back({local(a), local(b), local(c)});
+  std::vector<Vec2> local_pos, local_slide;
+  std::vector<bool> local_movable;
+  for (const int v : used) {
+    local_pos.push_back(pos[v]);
+    local_movable.push_back(movable[v]);
+    local_slide.push_back(slide[v]);
+  }
+  const std::vector<Vec2> moved =
+      polish_angles(local_tris, local_pos, local_movable, goal_deg, 60, local_slide);
+  std::vector<Vec2> result = pos;
+  for (std::size_t i = 0; i < used.size(); ++i) result[used[i]] = moved[i];
+  return result;
+}
+
+}  // namespace
 
 RefinementSmoother::RefinementSmoother(RefinementMesh& mesh) : mesh_(mesh) {}
 
@@ -165,10 +194,11 @@ bool RefinementSmoother::remap_interior(int from_side) {
   return replace_if_better(to_side, std::move(moved));
 }
 
-bool RefinementSmoother::replace_if_better(int side, std::vector<Vec2> moved) {
+bool RefinementSmoother::replace_if_better(int side, std::vector<Vec2> moved,
+                                           const std::vector<std::array<int, 3>>* changed) {
   double before = 180.0, after = 180.0;
   const auto& P = mesh_.positions(side);
-  for (const auto& [a, b, c] : mesh_.triangles()) {
+  for (const auto& [a, b, c] : changed != nullptr ? *changed : mesh_.triangles()) {
     if (!clearly_positive(moved[a], moved[b], moved[c])) return false;
     before = std::min(before, triangle_min_angle(P[a], P[b], P[c]) * kDegrees);
     after = std::min(after, triangle_min_angle(moved[a], moved[b], moved[c]) * kDegrees);
@@ -205,7 +235,8 @@ bool RefinementSmoother::polish_interior(int side, double goal_deg,
   std::vector<std::array<int, 3>> tris;
   for (const auto& tri : mesh_.triangles())
     if (in_region[tri[0]] || in_region[tri[1]] || in_region[tri[2]]) tris.push_back(tri);
-  std::vector<Vec2> moved = polish_angles(tris, P, movable, goal_deg, 60, slide);
+  std::vector<Vec2> moved = region == nullptr ? polish_angles(tris, P, movable, goal_deg, 60, slide)
+                                              : polish_compact(tris, P, movable, goal_deg, slide);
   for (int v = 0; v < nv; ++v) {
     if (start[v] < 0 || moved[v] == P[v]) continue;
     const Vec2 c0 = P[start[v]], d = slide[v];
@@ -220,7 +251,7 @@ bool RefinementSmoother::polish_interior(int side, double goal_deg,
         return false;  // a boundary point slid into its neighbour
     }
   }
-  return replace_if_better(side, std::move(moved));
+  return replace_if_better(side, std::move(moved), region != nullptr ? &tris : nullptr);
 }
 
 void RefinementSmoother::improve_around(int v, int* flips, int* moves) {

@@ -53,8 +53,10 @@ public:
 private:
   bool smooth_side(int side, int v);
   /// Takes `moved` as mesh `side`'s positions if every triangle stays clearly positive there
-  /// and its smallest angle rises. @return whether it did.
-  bool replace_if_better(int side, std::vector<Vec2> moved);
+  /// and its smallest angle rises; with `changed`, the triangles holding every moved vertex,
+  /// the smallest angle over those. @return whether it did.
+  bool replace_if_better(int side, std::vector<Vec2> moved,
+                         const std::vector<std::array<int, 3>>* changed = nullptr);
 
   RefinementMesh& mesh_;
   double goal_[2] = {180.0, 180.0};
