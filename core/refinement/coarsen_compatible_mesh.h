@@ -17,7 +17,9 @@ struct CoarseningResult {
 /// floor[side] (degrees) in mesh `side` (side 0 source, 1 target): sweeps over the Steiner
 /// vertices, newest first, contracting each onto the neighbour with the shortest edge (the
 /// product of its lengths in both meshes) that RefinementMesh::try_collapse_keeping() accepts,
-/// then flipping and smoothing around it (which never lowers an angle minimum), until a sweep
+/// then flipping and smoothing around it (which never lowers an angle minimum) and, where a
+/// triangle is still below a floor, polishing the vertices within three rings of it
+/// (RefinementSmoother::polish_interior() on that region), until a sweep
 /// removes nothing; after the first sweep only vertices within four rings of a removal are
 /// tried again. Where floor[0] == floor[1] and no max_edge is set, a contraction that keeps the
 /// floors by itself is made in place; any other is tried on a copy of the mesh. Refinement

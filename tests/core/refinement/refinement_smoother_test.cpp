@@ -142,4 +142,47 @@ TEST_CASE("refinement_smoother: improve_around stays valid and never lowers the 
   CHECK(moves > 0);
 }
 
+TEST_CASE(
+    "refinement_smoother: polishing a region moves only its vertices, stays valid and raises "
+    "the smallest angle of its triangles") {
+  int kept = 0;
+  for (const MeshCase& c : cases()) {
+    RefinementMesh m(c.mesh);
+    RefinementSmoother smoother(m);
+    add_midpoints(m);
+    for (int side = 0; side < 2; ++side) {
+      // The vertices of the triangle with the smallest angle and their neighbours.
+      int worst = 0;
+      for (int t = 1; t < m.num_triangles(); ++t)
+        if (m.triangle_min_angle(side, t) < m.triangle_min_angle(side, worst)) worst = t;
+      std::vector<int> region;
+      for (const int v : m.triangle(worst)) {
+        region.push_back(v);
+        for (const int u : m.neighbours(v)) region.push_back(u);
+      }
+      std::vector<char> in(m.num_vertices(), 0);
+      for (const int v : region) in[v] = 1;
+      const auto local_min = [&] {
+        double lowest = 180.0;
+        for (int t = 0; t < m.num_triangles(); ++t) {
+          const auto& tri = m.triangle(t);
+          if (in[tri[0]] || in[tri[1]] || in[tri[2]])
+            lowest = std::min(lowest, m.triangle_min_angle(side, t));
+        }
+        return lowest;
+      };
+      const std::vector<morphkit::Vec2> was = m.positions(side);
+      const double before = local_min();
+      const bool moved = smoother.polish_interior(side, std::min(before + 5.0, 59.0), &region);
+      require_valid(m, c.name);
+      for (int v = 0; v < m.num_vertices(); ++v)
+        if (!in[v]) REQUIRE(m.position(side, v) == was[v]);
+      if (moved) REQUIRE(local_min() > before);
+      if (!moved) REQUIRE(m.positions(side) == was);
+      kept += moved;
+    }
+  }
+  CHECK(kept > 10);
+}
+
 }  // namespace
