@@ -53,8 +53,9 @@ PostureCorrector::PostureCorrector(PostureModel model, const PostureCorrectorOpt
   if (!(options_.temporal_memory > 0 && options_.temporal_memory <= 1)) {
     throw InvalidInput("posture corrector: temporal memory must be in (0, 1]");
   }
-  if (!std::isfinite(options_.novelty_scale) || options_.novelty_scale < 0) {
-    throw InvalidInput("posture corrector: novelty scale must be >= 0");
+  if (!std::isfinite(options_.novelty_scale) || options_.novelty_scale < 0 ||
+      !std::isfinite(options_.fallback_novelty) || options_.fallback_novelty < 0) {
+    throw InvalidInput("posture corrector: novelty scale and fallback novelty must be >= 0");
   }
   if (!(options_.min_reliability >= 0 && options_.min_reliability <= 1)) {
     throw InvalidInput("posture corrector: min reliability must be in [0, 1]");
@@ -147,6 +148,28 @@ Skeleton PostureCorrector::fill_missing(const Skeleton& kinect, JointStates* sta
   return s;
 }
 
+void PostureCorrector::add_subject_lengths(const Skeleton& kinect, const JointStates& states) {
+  Eigen::Matrix<bool, kJointCount, 1> tracked, inferred;
+  tracked[0] = inferred[0] = false;
+  for (int j = 1; j < kJointCount; ++j) {
+    const int a = states[j], b = states[kJointParent[j]];
+    tracked[j] = a == 2 && b == 2;
+    inferred[j] = !tracked[j] && a >= 1 && b >= 1;
+  }
+  subject_.add(bone_lengths(kinect), tracked, inferred);  // skips non-finite lengths
+}
+
+void PostureCorrector::estimate_subject(const std::vector<Skeleton>& frames,
+                                        const std::vector<JointStates>& states) {
+  if (frames.size() != states.size()) {
+    throw InvalidInput("posture corrector: the recording's frames and states differ in count");
+  }
+  if (frames_ > 0) throw InvalidInput("posture corrector: the subject is estimated before frame 1");
+  if (!options_.subject_lengths) return;
+  for (std::size_t f = 0; f < frames.size(); ++f) add_subject_lengths(frames[f], states[f]);
+  subject_fixed_ = true;
+}
+
 CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStates& states) {
   JointStates st = states;
   const Skeleton k = fill_missing(kinect, &st);
@@ -157,15 +180,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
         calibration_sum_[j] += l[j], ++calibration_count_[j];
     }
   }
-  if (options_.subject_lengths) {
-    Eigen::Matrix<bool, kJointCount, 1> tracked, inferred;
-    tracked[0] = inferred[0] = false;
-    for (int j = 1; j < kJointCount; ++j) {
-      tracked[j] = st[j] == 2 && st[kJointParent[j]] == 2;
-      inferred[j] = !tracked[j] && st[j] >= 1 && st[kJointParent[j]] >= 1;
-    }
-    subject_.add(bone_lengths(k), tracked, inferred);
-  }
+  if (options_.subject_lengths && !subject_fixed_) add_subject_lengths(k, st);
   const BoneLengths reference = bone_lengths(model_.reference);
   BoneLengths l0 = reference;
   if (!options_.reference_lengths) {
@@ -186,13 +201,16 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     yt = (1 + lambda) * t.apply(corrected_[1]) - lambda * t.apply(corrected_[0]) - X;
   }
   Skeleton M = X;
+  const bool gp = options_.spatial == SpatialPredictor::kGp;
+  Reliability novelty = Reliability::Zero();
   for (int j = 0; j < kJointCount; ++j) {
     const Eigen::RowVectorXd x = joint_features(X, st, j);
     Eigen::RowVectorXd mu;
     double variance = 0, noise = 0;
-    const bool gp = options_.spatial == SpatialPredictor::kGp;
     if (gp) {
       model_.joints[j].predict(x, &mu, &variance, &noise);
+      if (options_.novelty_scale > 0 || options_.fallback_novelty > 0)
+        novelty[j] = model_.joints[j].novelty(x);
     } else {
       mu = baselines_[j].predict(x);
     }
@@ -204,7 +222,7 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     if (gp && options_.precision_weights) {
       e.spatial_variance = std::max(variance + noise, 1e-10);
       if (options_.novelty_scale > 0) {
-        e.spatial_variance *= std::max(1.0, model_.joints[j].novelty(x) / options_.novelty_scale);
+        e.spatial_variance *= std::max(1.0, novelty[j] / options_.novelty_scale);
       }
       e.temporal_variance = std::max(temporal_variance_[j], 1e-10);
       e.observation_variance = observation_variance_[st[j] == 1][j];
@@ -255,9 +273,17 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
     // and carry the error of one joint down to its children).
     M += retarget(M, subject) - retarget(M, reference);
   }
-  if (options_.offset_cutoff > 0 && options_.spatial == SpatialPredictor::kGp) {
-    const Skeleton offset = t.invert(M) - k;
-    M = t.apply(k + offset_filter_.filter(offset, JointStates::Constant(2)));
+  if (gp && (options_.offset_cutoff > 0 || options_.fallback_novelty > 0)) {
+    Skeleton offset = t.invert(M) - k;
+    if (options_.fallback_novelty > 0) {
+      for (int j = 0; j < kJointCount; ++j) {
+        if (novelty[j] > options_.fallback_novelty)
+          offset.row(j) *= options_.fallback_novelty / novelty[j];
+      }
+    }
+    if (options_.offset_cutoff > 0)
+      offset = offset_filter_.filter(offset, JointStates::Constant(2));
+    M = t.apply(k + offset);
   }
   if (options_.smooth_output)
     M = t.apply(output_filter_.filter(t.invert(M), JointStates::Constant(2)));

@@ -65,6 +65,13 @@ struct PostureCorrectorOptions {
   /// the correction falls back smoothly to the temporal and reliability terms, that is toward
   /// the observation. 0: off (the GP's own variance alone).
   double novelty_scale = 0;
+  /// Fall back toward the observation far from the training data: each joint's correction
+  /// offset (camera space, after the move to the subject's body, before the offset filter and the
+  /// rigid fit) is multiplied by min(1, fallback_novelty / novelty), novelty as for novelty_scale.
+  /// The correction stays whole within that novelty and shrinks in proportion beyond it, never
+  /// away from the observation. Only with kGp. 0: off. 256: the smallest power of 2 within 1%
+  /// of off on scripts/eval-posture-generalise.sh tune (docs/man/posture-correct.md item 7).
+  double fallback_novelty = 256;
   /// The corrected skeleton gets rigid, symmetric bones: fitted (fit_bone_lengths(), joints
   /// moved as little as the lengths need) to the subject's estimated lengths (the reference's
   /// without subject_lengths), each left/right pair at its mean. A real body does not stretch;
@@ -119,11 +126,22 @@ public:
   /// frame cannot be normalised (hip and shoulder axes vertical).
   CorrectedFrame correct(const Skeleton& kinect, const JointStates& states);
 
+  /// Offline use (posture-correct on a file): the subject's bone estimate (item 6 of
+  /// docs/man/posture-correct.md) takes every frame of the recording before the first one is
+  /// corrected, so that every frame gets the body of the whole recording, and the output's bones
+  /// keep one length from the first frame to the last. Call before correct(); the frames' lengths
+  /// are not added again while correcting. Nothing changes without subject_lengths.
+  /// @param frames, states  the recording, camera space, metres (non-finite joints skipped).
+  /// @throws InvalidInput if they differ in count or a frame has been corrected already.
+  void estimate_subject(const std::vector<Skeleton>& frames,
+                        const std::vector<JointStates>& states);
+
   const PostureModel& model() const { return model_; }
   int appended() const { return appended_; }  ///< samples added so far
 
 private:
   Skeleton fill_missing(const Skeleton& kinect, JointStates* states) const;
+  void add_subject_lengths(const Skeleton& kinect, const JointStates& states);
 
   PostureModel model_;
   PostureCorrectorOptions options_;
@@ -131,6 +149,7 @@ private:
   BoneLengths calibration_sum_ = BoneLengths::Zero();
   BoneLengths calibration_count_ = BoneLengths::Zero();
   SubjectBoneLengths subject_;
+  bool subject_fixed_ = false;  // estimate_subject() has seen the whole recording
   OneEuroFilter output_filter_;
   OneEuroFilter offset_filter_;
   std::deque<Skeleton> raw_;        // last two filled Kinect frames, camera space

@@ -42,6 +42,9 @@ cli_test(${pc} "usage: Holt smoothing out of range" RC 2
 cli_test(${pc} "--reference-output and --novelty-scale"
   ARGS ${M} ${D}/walk_kinect.csv --reference-output --novelty-scale 4 -o @OUT@/c.csv
   FILES @OUT@/c.csv)
+cli_test(${pc} "--streaming and --fallback-novelty"
+  ARGS ${M} ${D}/walk_kinect_missing.csv --streaming --fallback-novelty 4
+       -o @OUT@/c.csv --report @OUT@/r.json CHECK1 report @OUT@/r.json frames=60)
 cli_test(${pc} "--thesis-weights and --nearest"
   ARGS ${M} ${D}/walk_kinect.csv --thesis-weights --nearest 2 -o @OUT@/c.csv FILES @OUT@/c.csv)
 cli_test(${pc} "--incremental learns and saves a model that reads back"

@@ -92,6 +92,11 @@ void add_args(CLI::App& app, Args& a) {
                  "correction falls back to the observation (0: off)")
       ->check(CLI::Range(0.0, 1e12))
       ->capture_default_str();
+  app.add_option("--fallback-novelty", c.fallback_novelty,
+                 "Each joint's correction times min(1, this / novelty): beyond this novelty it "
+                 "shrinks toward the observation (0: off)")
+      ->check(CLI::Range(0.0, 1e12))
+      ->capture_default_str();
   app.add_flag("--smooth-output", c.smooth_output,
                "Pass the corrected stream through a one-euro filter (--min-cutoff, --beta, ...)");
   app.add_option("--offset-cutoff", c.offset_cutoff,
@@ -109,6 +114,10 @@ void add_args(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_flag("--stretchy-bones{false}", c.rigid_bones,
                "Leave the bone lengths as the joint offsets make them (no rigid, symmetric fit)");
+  app.add_flag("--streaming", a.streaming,
+               "Correct each frame as it is read, the subject's bones from the frames so far "
+               "(always for stdin; a file is otherwise read whole first and the bones estimated "
+               "from every frame)");
   app.add_flag("--reference-output{false}", c.subject_lengths,
                "Keep the model's reference bone lengths in the output, not the subject's");
   app.add_flag("--reference-lengths", c.reference_lengths,

@@ -24,6 +24,9 @@ struct Args {
   bool with_reliability = false;  ///< --with-reliability
   bool thesis_weights = false;    ///< --thesis-weights: eq. 5.10-5.13 mixture weights
   bool fixed_weights = false;     ///< --fixed-weights: no per-joint precisions
+  /// --streaming: correct each frame as it is read even from a file; without it a file is read
+  /// whole first (the subject's bones estimated from every frame); stdin always streams.
+  bool streaming = false;
   PostureCorrectorOptions corrector;
   std::string method = "gp";  ///< --method
   Filter filter = Filter::kNone;

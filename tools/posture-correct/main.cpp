@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posture-correct: corrects a Kinect skeleton stream with a trained posture model, one row
-// written and flushed per frame (docs/man/posture-correct.md).
+// written and flushed per frame; a file is read whole first (docs/man/posture-correct.md).
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "formats/read_gp_model_file.h"
 #include "formats/report.h"
@@ -50,14 +51,35 @@ int run(const Args& a) {
   if (a.filter == Filter::kOneEuro) return run_filter(a, OneEuroFilter(a.one_euro), log);
   PostureCorrector corrector(read_gp_model_file(a.model), a.corrector);
   SkeletonCsvReader reader(a.kinect, /*allow_nan=*/true);
+  // A file is a whole recording: every row read (its line kept for messages) before the first
+  // frame is corrected, so that every frame gets the subject's bones of the whole recording.
+  const bool whole_recording = a.kinect != "-" && !a.streaming;
+  std::vector<SkeletonRow> rows;
+  std::vector<long> lines;
+  if (whole_recording) {
+    SkeletonRow row;
+    while (reader.next(&row)) rows.push_back(row), lines.push_back(reader.line());
+    std::vector<Skeleton> skeletons;
+    std::vector<JointStates> states;
+    for (const SkeletonRow& r : rows) skeletons.push_back(r.skeleton), states.push_back(r.states);
+    corrector.estimate_subject(skeletons, states);
+  }
+  std::size_t next_row = 0;
+  const auto next = [&](SkeletonRow* row, long* line) {
+    if (!whole_recording) return reader.next(row) && (*line = reader.line(), true);
+    if (next_row == rows.size()) return false;
+    *row = rows[next_row], *line = lines[next_row++];
+    return true;
+  };
   long frames = 0;
   double reliability = 0;
   write_file_atomically(a.output, [&](std::ostream& out) {
     SkeletonCsvWriter writer(out, false, a.with_reliability, /*flush_rows=*/true);
     SkeletonRow row;
-    while (reader.next(&row)) {
+    long line = 0;
+    while (next(&row, &line)) {
       const CorrectedFrame c =
-          with_input_context(reader.name() + ": line " + std::to_string(reader.line()),
+          with_input_context(reader.name() + ": line " + std::to_string(line),
                              [&] { return corrector.correct(row.skeleton, row.states); });
       row.skeleton = c.skeleton;
       row.reliability = c.reliability;

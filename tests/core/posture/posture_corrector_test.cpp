@@ -309,3 +309,60 @@ TEST_CASE(
     CHECK(corrected < raw);
   }
 }
+
+TEST_CASE("posture corrector: the whole recording's body keeps every bone one length",
+          "[posture][generalisation]") {
+  // A subject with longer arms and shorter legs than the training body: the running estimate
+  // moves as frames come in, the whole recording's does not.
+  const Pairs test = simulate(6, 6, {"wave"}, BodyScale{1, 1.15, 0.9}, /*random_errors=*/true);
+  const auto spread = [](const std::vector<Skeleton>& s) {  // largest relative range of a bone
+    BoneLengths lo = BoneLengths::Constant(1e9), hi = BoneLengths::Zero();
+    for (const Skeleton& f : s)
+      lo = lo.cwiseMin(bone_lengths(f)), hi = hi.cwiseMax(bone_lengths(f));
+    return ((hi - lo).tail(kJointCount - 1).array() / hi.tail(kJointCount - 1).array()).maxCoeff();
+  };
+  const std::vector<Skeleton> running = correct_all(test, {});
+  PostureCorrector corrector(small_model());
+  corrector.estimate_subject(test.kinect, test.states);
+  std::vector<Skeleton> whole;
+  for (std::size_t i = 0; i < test.kinect.size(); ++i)
+    whole.push_back(corrector.correct(test.kinect[i], test.states[i]).skeleton);
+  const double raw = posture_error(test.kinect, test.mocap);
+  INFO("bone spread: running " << spread(running) << ", whole " << spread(whole) << "; error raw "
+                               << raw << " m, running " << posture_error(running, test.mocap)
+                               << " m, whole " << posture_error(whole, test.mocap) << " m");
+  CHECK(spread(whole) < 0.5 * spread(running));
+  CHECK(posture_error(whole, test.mocap) < raw);
+  CHECK(posture_error(whole, test.mocap) < 1.02 * posture_error(running, test.mocap));
+  PostureCorrector late(small_model());
+  late.correct(test.kinect[0], test.states[0]);
+  CHECK_THROWS_AS(late.estimate_subject(test.kinect, test.states), InvalidInput);
+  CHECK_THROWS_AS(PostureCorrector(small_model()).estimate_subject(test.kinect, {}), InvalidInput);
+}
+
+TEST_CASE("posture corrector: the novelty fallback shrinks the correction toward the observation",
+          "[posture][generalisation]") {
+  const Pairs test = simulate(8, 4, {"reach"}, {}, /*random_errors=*/true);
+  const auto displacement = [&](const std::vector<Skeleton>& s) {
+    double sum = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      sum += (s[i] - test.kinect[i]).rowwise().norm().mean();
+    return sum / static_cast<double>(s.size());
+  };
+  PostureCorrectorOptions o;
+  o.rigid_bones = false;
+  o.fallback_novelty = 0;  // off
+  const std::vector<Skeleton> whole = correct_all(test, o);
+  o.fallback_novelty = 1e12;  // never reached: the correction as it is
+  CHECK(correct_all(test, o) == whole);
+  o.fallback_novelty = 4;
+  const double partial = displacement(correct_all(test, o));
+  o.fallback_novelty = 1e-12;  // everything novel: the observation
+  const double none = displacement(correct_all(test, o));
+  INFO("displacement from raw: " << displacement(whole) << " m whole, " << partial
+                                 << " m at novelty 4, " << none << " m at 1e-12");
+  CHECK(partial < displacement(whole));
+  CHECK(none < 1e-6);
+  o.fallback_novelty = -1;
+  CHECK_THROWS_AS(PostureCorrector(small_model(), o), InvalidInput);
+}
