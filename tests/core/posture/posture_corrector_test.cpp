@@ -331,9 +331,9 @@ TEST_CASE("posture corrector: the whole recording's body keeps every bone one le
   INFO("bone spread: running " << spread(running) << ", whole " << spread(whole) << "; error raw "
                                << raw << " m, running " << posture_error(running, test.mocap)
                                << " m, whole " << posture_error(whole, test.mocap) << " m");
-  CHECK(spread(whole) < 0.5 * spread(running));
+  CHECK(spread(whole) < 0.1 * spread(running));
   CHECK(posture_error(whole, test.mocap) < raw);
-  CHECK(posture_error(whole, test.mocap) < 1.02 * posture_error(running, test.mocap));
+  CHECK(posture_error(whole, test.mocap) < posture_error(running, test.mocap));
   PostureCorrector late(small_model());
   late.correct(test.kinect[0], test.states[0]);
   CHECK_THROWS_AS(late.estimate_subject(test.kinect, test.states), InvalidInput);
