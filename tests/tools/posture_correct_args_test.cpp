@@ -48,6 +48,15 @@ TEST_CASE("posture-correct args: defaults match the library defaults") {
   CHECK(a.corrector.rigid_bones == library.rigid_bones);
   CHECK(a.corrector.subject_lengths == library.subject_lengths);
   CHECK(a.corrector.incremental == library.incremental);
+  CHECK(a.corrector.fallback_novelty == library.fallback_novelty);
+  CHECK_FALSE(a.streaming);
+}
+
+TEST_CASE("posture-correct args: --fallback-novelty and --streaming bind") {
+  const Args a = parse({kModel, kKinect, "--fallback-novelty", "64", "--streaming"});
+  CHECK(a.corrector.fallback_novelty == 64);
+  CHECK(a.streaming);
+  CHECK(usage({kModel, kKinect, "--fallback-novelty", "-1"}, "--fallback-novelty") == "");
 }
 
 TEST_CASE("posture-correct args: options bind, the flags invert their fields") {
