@@ -56,14 +56,18 @@ void LocalGpMixture::refresh(std::size_t q) {
   }
 }
 
-double LocalGpMixture::novelty(const Eigen::RowVectorXd& x) const {
+double LocalGpMixture::novelty(const Eigen::RowVectorXd& x, double enough) const {
+  const double unit = std::max(typical_spacing_, 1e-12), stop = enough * unit;
   std::vector<double> d2;
   double nearest = std::numeric_limits<double>::infinity();
-  for (int q : nearest_regions(x, &d2)) {
-    nearest = std::min(nearest,
-                       (regions_[q].gp.inputs().rowwise() - x).rowwise().squaredNorm().minCoeff());
+  for (int q : nearest_regions(x, &d2)) {  // nearest centre first: inside the data, stops soon
+    const Eigen::MatrixXd& X = regions_[q].gp.inputs();
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+      nearest = std::min(nearest, (X.row(i) - x).squaredNorm());
+      if (nearest <= stop) return std::min(nearest / unit, enough);
+    }
   }
-  return nearest / std::max(typical_spacing_, 1e-12);
+  return nearest / unit;
 }
 
 // A GP with the constant prior mean m (the region's mean target): m + k^T K^-1 (Y - 1 m)

@@ -95,8 +95,10 @@ public:
   /// How far `x` lies from the training data: the squared distance to the nearest stored input
   /// of the L nearest regions, over the typical squared distance between a stored input and its
   /// nearest neighbour in its region (the median over all regions' samples). About 1 or below
-  /// inside the data; it grows with the square of the distance outside it.
-  double novelty(const Eigen::RowVectorXd& x) const;
+  /// inside the data; it grows with the square of the distance outside it. With `enough` > 0 the
+  /// search stops at the first stored input within that novelty and returns its (then not
+  /// necessarily the least) novelty, <= enough: for callers that only act above it.
+  double novelty(const Eigen::RowVectorXd& x, double enough = 0) const;
 
   /// Eq. 5.10 for region q: exp(-1/2 (x - C_q)^T W_q (x - C_q)), W_q its GP's ARD weights.
   double similarity(int q, const Eigen::RowVectorXd& x) const;

@@ -203,14 +203,18 @@ CorrectedFrame PostureCorrector::correct(const Skeleton& kinect, const JointStat
   Skeleton M = X;
   const bool gp = options_.spatial == SpatialPredictor::kGp;
   Reliability novelty = Reliability::Zero();
+  // Both uses of the novelty act only above their thresholds: below the lower one its exact value
+  // is not needed (LocalGpMixture::novelty() stops early there).
+  const double novelty_enough = options_.novelty_scale > 0 && options_.fallback_novelty > 0
+                                    ? std::min(options_.novelty_scale, options_.fallback_novelty)
+                                    : std::max(options_.novelty_scale, options_.fallback_novelty);
   for (int j = 0; j < kJointCount; ++j) {
     const Eigen::RowVectorXd x = joint_features(X, st, j);
     Eigen::RowVectorXd mu;
     double variance = 0, noise = 0;
     if (gp) {
       model_.joints[j].predict(x, &mu, &variance, &noise);
-      if (options_.novelty_scale > 0 || options_.fallback_novelty > 0)
-        novelty[j] = model_.joints[j].novelty(x);
+      if (novelty_enough > 0) novelty[j] = model_.joints[j].novelty(x, novelty_enough);
     } else {
       mu = baselines_[j].predict(x);
     }

@@ -108,3 +108,30 @@ TEST_CASE("local mixture: the robust fit drops a contradicted sample, the full m
   CHECK(stats.outliers == 0);
   CHECK(stats.used == 60);
 }
+
+TEST_CASE("local mixture: novelty grows away from the samples; an early stop changes no verdict",
+          "[posture][gp]") {
+  Random r(5);
+  Eigen::MatrixXd X, Y;
+  line(r, 60, &X, &Y);
+  LocalGpMixtureOptions o;
+  o.regions = 3, o.samples = 0, o.nearest = 2;
+  const LocalGpMixture mixture = LocalGpMixture::train(X, Y, o);
+  CHECK(mixture.novelty(X.row(7)) == 0);  // a stored input
+  double before = 0;
+  for (double shift : {0.02, 0.1, 0.5, 2.0}) {
+    const Eigen::RowVectorXd x = X.row(7).array() + shift;
+    const double exact = mixture.novelty(x);
+    CHECK(exact > before);
+    before = exact;
+    for (double enough : {0.5, 4.0, 64.0, 1e6}) {
+      const double early = mixture.novelty(x, enough);
+      if (exact > enough) {
+        CHECK(early == exact);
+      } else {
+        CHECK(early <= enough);
+        CHECK(early >= exact);
+      }
+    }
+  }
+}
