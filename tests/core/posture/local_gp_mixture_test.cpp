@@ -111,13 +111,15 @@ TEST_CASE("local mixture: the robust fit drops a contradicted sample, the full m
 
 TEST_CASE("local mixture: novelty grows away from the samples; an early stop changes no verdict",
           "[posture][gp]") {
-  Random r(5);
   Eigen::MatrixXd X, Y;
+  Random r(5);
   line(r, 60, &X, &Y);
-  LocalGpMixtureOptions o;
-  o.regions = 3, o.samples = 0, o.nearest = 2;
-  const LocalGpMixture mixture = LocalGpMixture::train(X, Y, o);
-  CHECK(mixture.novelty(X.row(7)) == 0);  // a stored input
+  const LocalGpMixture mixture = LocalGpMixture::train(X, Y, [] {
+    LocalGpMixtureOptions three;  // regions, all samples, the two nearest per query
+    three.regions = 3, three.samples = 0, three.nearest = 2, three.outlier_z = 0;
+    return three;
+  }());
+  CHECK(mixture.novelty(X.row(7)) == 0);  // a stored input (outlier_z 0 keeps every sample)
   double before = 0;
   for (double shift : {0.02, 0.1, 0.5, 2.0}) {
     const Eigen::RowVectorXd x = X.row(7).array() + shift;
