@@ -17,8 +17,9 @@
 #include "core/triangulation/mean_value_mapping.h"
 
 namespace morphkit {
-namespace {  // polish_angles() on the vertices of `tris` only, renumbered in their order (the same
-             // problem:
+namespace {
+
+// polish_angles() on the vertices of `tris` only, renumbered in their order (the same problem:
 // the others hold no unknown and no residual), so that a small region costs in its own size.
 std::vector<Vec2> polish_compact(const std::vector<std::array<int, 3>>& tris,
                                  const std::vector<Vec2>& pos, const std::vector<bool>& movable,
