@@ -10,8 +10,12 @@
 #include <tuple>
 #include <vector>
 
+#include "core/geometry/parts_problem.h"
 #include "core/geometry/polygon_with_holes_problem.h"
 #include "core/geometry/validate_polygon.h"
+#include "core/geometry/vertex_components.h"
+#include "core/triangulation/mesh_components.h"
+#include "core/triangulation/mesh_loops.h"
 
 namespace morphkit {
 namespace {
@@ -49,6 +53,49 @@ bool same_cycle(const std::vector<int>& loop, const std::vector<int>& ref) {
     if (loop[(s + k) % loop.size()] != ref[k]) return false;
   }
   return true;
+}
+
+Points2 loop_positions(const Points2& V, const std::vector<int>& loop) {
+  Points2 poly(static_cast<Eigen::Index>(loop.size()), 2);
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    poly.row(static_cast<Eigen::Index>(k)) = V.row(loop[k]);
+  return poly;
+}
+
+// The geometric check of a mesh of several parts: mesh.boundary an outer loop, every part a
+// valid polygon with holes, the parts disjoint (parts_problem()).
+MeshValidity parts_validity(const CompatibleMesh& mesh, int num_parts) {
+  const std::vector<MeshComponent> parts = mesh_components(mesh);
+  if (static_cast<int>(parts.size()) != num_parts) {
+    return fail("the triangles form " + to_string(num_parts) + " parts, but only " +
+                to_string(parts.size()) + " of them have a boundary loop");
+  }
+  if (parts[0].outer != 0) return fail("mesh.boundary is a hole of its part, not its outer loop");
+  int next = 0;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    bool in_order = parts[k].outer == next++;
+    for (const int h : parts[k].holes) in_order = in_order && h == next++;
+    if (!in_order) {
+      return fail("the loops of part " + to_string(k) +
+                  " are not consecutive in mesh.boundary, mesh.holes with its outer loop first");
+    }
+  }
+  const std::vector<std::vector<int>> loops = mesh_loops(mesh);
+  for (const Points2* V : {&mesh.source, &mesh.target}) {
+    if (V == &mesh.source && mesh.layers.depth.size() != 0) continue;
+    std::vector<PolygonWithHoles> shape;
+    for (const MeshComponent& part : parts) {
+      shape.push_back({loop_positions(*V, loops[static_cast<std::size_t>(part.outer)]), {}});
+      for (const int h : part.holes) {
+        shape.back().holes.push_back(loop_positions(*V, loops[static_cast<std::size_t>(h)]));
+      }
+    }
+    if (const auto problem = parts_problem(shape)) {
+      return fail(std::string(V == &mesh.source ? "source: " : "target: ") + *problem +
+                  " (parts in the order of their first loop in mesh.boundary, mesh.holes)");
+    }
+  }
+  return {};
 }
 
 }  // namespace
@@ -184,13 +231,20 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
                 " boundary loops, but the mesh lists " + to_string(1 + num_holes) +
                 " (the outer boundary and " + to_string(num_holes) + " holes)");
   }
+  int num_parts = 1;
+  vertex_components(F, nv, &num_parts);
   const int euler = nv - num_edges + nf;
-  if (euler != 1 - num_holes) {
+  // Each part, a disk with h_k holes, contributes 1 - h_k; the loops are the parts plus the holes.
+  const int expected_euler = 2 * num_parts - (1 + num_holes);
+  if (euler != expected_euler) {
     return fail("Euler characteristic V - E + F = " + to_string(nv) + " - " + to_string(num_edges) +
                 " + " + to_string(nf) + " = " + to_string(euler) +
-                (num_holes == 0 ? std::string(" (a disk has 1)")
-                                : " (a disk with " + to_string(num_holes) + " holes has " +
-                                      to_string(1 - num_holes) + ")"));
+                (num_parts > 1 ? " (" + to_string(num_parts) + " parts with " +
+                                     to_string(1 + num_holes - num_parts) + " holes in all have " +
+                                     to_string(expected_euler) + ")"
+                 : num_holes == 0 ? std::string(" (a disk has 1)")
+                                  : " (a disk with " + to_string(num_holes) + " holes has " +
+                                        to_string(1 - num_holes) + ")"));
   }
 
   // mesh.boundary and each hole are in input order: for the outer loop the counter-clockwise loop
@@ -253,12 +307,7 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
   // Positive triangles plus simple, disjoint, properly nested loops make each mesh an embedding of
   // the disk with holes. A layered source (a posed body) is only locally injective: its parts may
   // overlap, drawn by depth.
-  const auto positions = [](const Points2& V, const std::vector<int>& ref) {
-    Points2 poly(static_cast<Eigen::Index>(ref.size()), 2);
-    for (std::size_t k = 0; k < ref.size(); ++k)
-      poly.row(static_cast<Eigen::Index>(k)) = V.row(ref[k]);
-    return poly;
-  };
+  if (num_parts > 1) return parts_validity(mesh, num_parts);
   for (const Points2* V : {&S, &T}) {
     if (V == &S && mesh.layers.depth.size() != 0) continue;
     const std::vector<int>& ref = mesh.boundary;
@@ -266,14 +315,14 @@ MeshValidity check_compatible_mesh(const CompatibleMesh& mesh) {
     std::vector<int> from_zero(zero, ref.end());
     from_zero.insert(from_zero.end(), ref.begin(), zero);
     try {
-      validate_polygon(positions(*V, from_zero), "boundary");
+      validate_polygon(loop_positions(*V, from_zero), "boundary");
     } catch (const std::exception& e) {
       return fail(std::string(V == &S ? "source " : "target ") + e.what() +
                   " (indices are positions along mesh.boundary from vertex 0)");
     }
     if (num_holes == 0) continue;
-    PolygonWithHoles shape{positions(*V, ref), {}};
-    for (const std::vector<int>& hole : mesh.holes) shape.holes.push_back(positions(*V, hole));
+    PolygonWithHoles shape{loop_positions(*V, ref), {}};
+    for (const std::vector<int>& hole : mesh.holes) shape.holes.push_back(loop_positions(*V, hole));
     if (const auto problem = polygon_with_holes_problem(shape)) {
       return fail(std::string(V == &S ? "source: " : "target: ") + *problem +
                   " (vertex indices are positions along mesh.boundary and mesh.holes)");

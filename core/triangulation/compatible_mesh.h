@@ -16,7 +16,11 @@ namespace morphkit {
 /// follow;
 /// - every triangle is counter-clockwise with strictly positive area in both meshes;
 /// - the triangles form a disk whose boundary loop is `boundary`, or with holes a disk with
-///   holes.size() holes: one boundary loop per entry of `holes` besides `boundary`;
+///   holes.size() holes: one boundary loop per entry of `holes` besides `boundary`; or several
+///   parts (connected components, see mesh_components()), each a disk with holes, the first
+///   bounded by `boundary`, and `holes` then holds every further loop part by part (part 0's
+///   holes, part 1's outer loop and its holes, ...), so code that treats every loop as a
+///   boundary needs no change;
 /// - the input vertices are numbered along the loops: `boundary` holds 0..N0-1 in order, hole 0
 ///   the next N1 indices in order, and so on (Steiner points may sit between them);
 /// - the boundary is a simple polygon in each mesh, each hole inside it, no two loops touching,
@@ -27,7 +31,8 @@ struct CompatibleMesh {
   Points2 target;             ///< #V by 2 target vertex positions
   Triangles triangles;        ///< #F by 3, counter-clockwise in both meshes
   std::vector<int> boundary;  ///< outer loop, in input order (boundary Steiner points between)
-  /// one loop per hole, in input order, in the same indexing as `boundary`; empty for a disk
+  /// one loop per hole (with several parts: every loop after `boundary`), in input order, in the
+  /// same indexing as `boundary`; empty for a disk
   std::vector<std::vector<int>> holes;
   int num_input_vertices = 0;  ///< N: vertices that came from the input polygons
   TriangleLayers layers;       ///< optional per-triangle depth and body parts of the source

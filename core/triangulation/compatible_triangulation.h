@@ -37,6 +37,19 @@ struct CompatibleTriangulationStats {
   /// Splits rolled back because a sub-polygon pair below them failed, with all they added (the
   /// counts above are those of the splits and leaves kept).
   int abandoned_splits = 0;
+
+  /// Adds every count of s (the stats of several pieces or parts).
+  CompatibleTriangulationStats& operator+=(const CompatibleTriangulationStats& s) {
+    common_diagonal_splits += s.common_diagonal_splits;
+    link_path_splits += s.link_path_splits;
+    leaves += s.leaves;
+    optimal_leaves += s.optimal_leaves;
+    overlay_leaves += s.overlay_leaves;
+    link_path_steiner += s.link_path_steiner;
+    interior_steiner += s.interior_steiner;
+    abandoned_splits += s.abandoned_splits;
+    return *this;
+  }
 };
 
 /// Compatible triangulation of two simple polygons with corresponding vertices (thesis ch. 3,

@@ -94,17 +94,6 @@ std::vector<std::vector<int>> cut_faces(const std::vector<int>& next,
   return faces;
 }
 
-void add_stats(CompatibleTriangulationStats& sum, const CompatibleTriangulationStats& s) {
-  sum.common_diagonal_splits += s.common_diagonal_splits;
-  sum.link_path_splits += s.link_path_splits;
-  sum.leaves += s.leaves;
-  sum.optimal_leaves += s.optimal_leaves;
-  sum.overlay_leaves += s.overlay_leaves;
-  sum.link_path_steiner += s.link_path_steiner;
-  sum.interior_steiner += s.interior_steiner;
-  sum.abandoned_splits += s.abandoned_splits;
-}
-
 }  // namespace
 
 CompatibleMesh compatible_triangulation_with_holes(const PolygonWithHoles& P,
@@ -208,7 +197,7 @@ CompatibleMesh compatible_triangulation_with_holes(const PolygonWithHoles& P,
     }
     CompatibleTriangulationStats s;
     const CompatibleMesh part = compatible_triangulation(Pf, Qf, piece, &s);
-    add_stats(sum, s);
+    sum += s;
     base += share;
     std::vector<int> id(face);
     for (Eigen::Index v = m; v < part.source.rows(); ++v) {

@@ -272,3 +272,58 @@ TEST_CASE("check_compatible_mesh: holes missing, extra, or out of order are refu
   std::swap(m.boundary, m.holes[0]);  // the outer loop listed as the hole
   CHECK(contains(check_compatible_mesh(m).problem, "input vertex 0 is not on the boundary"));
 }
+
+namespace {
+
+// Two fan squares side by side (shifted by dx in x): part 0 is fan_mesh(), part 1 its copy with
+// the input vertices numbered after part 0's, its Steiner point last.
+CompatibleMesh two_part_mesh(double dx) {
+  const CompatibleMesh a = fan_mesh();
+  CompatibleMesh m;
+  m.source.resize(10, 2);
+  m.target.resize(10, 2);
+  const int id[5] = {4, 5, 6, 7, 9};  // part 1's vertices 0..4
+  m.source.topRows(4) = a.source.topRows(4);
+  m.target.topRows(4) = a.target.topRows(4);
+  m.source.row(8) = a.source.row(4);
+  m.target.row(8) = a.target.row(4);
+  for (int v = 0; v < 5; ++v) {
+    m.source.row(id[v]) = a.source.row(v) + Eigen::RowVector2d(dx, 0);
+    m.target.row(id[v]) = a.target.row(v) + Eigen::RowVector2d(dx, 0);
+  }
+  m.triangles = tris(
+      {{0, 1, 8}, {1, 2, 8}, {2, 3, 8}, {3, 0, 8}, {4, 5, 9}, {5, 6, 9}, {6, 7, 9}, {7, 4, 9}});
+  m.boundary = {0, 1, 2, 3};
+  m.holes = {{4, 5, 6, 7}};
+  m.num_input_vertices = 8;
+  return m;
+}
+
+TEST_CASE("check_compatible_mesh: two parts side by side are valid, Euler characteristic 2") {
+  const auto v = check_compatible_mesh(two_part_mesh(3.0));
+  INFO(v.problem);
+  CHECK(v.ok);
+}
+
+TEST_CASE("check_compatible_mesh: overlapping parts are refused") {
+  const auto v = check_compatible_mesh(two_part_mesh(0.5));
+  CHECK_FALSE(v.ok);
+  CHECK_THAT(v.problem, Catch::Contains("source: parts 0 and 1 touch at (1, 0)"));
+  CompatibleMesh inside = two_part_mesh(0.0);  // part 1 shrunk into part 0's interior
+  for (Points2* V : {&inside.source, &inside.target}) {
+    for (const int v : {4, 5, 6, 7, 9}) V->row(v) = 0.5 * V->row(v) + Eigen::RowVector2d(0.2, 0.2);
+  }
+  const auto w = check_compatible_mesh(inside);
+  CHECK_FALSE(w.ok);
+  CHECK_THAT(w.problem, Catch::Contains("part 1 overlaps part 0"));
+}
+
+TEST_CASE("check_compatible_mesh: a part listed without its own loop count is refused") {
+  CompatibleMesh m = two_part_mesh(3.0);
+  m.holes.clear();
+  const auto v = check_compatible_mesh(m);
+  CHECK_FALSE(v.ok);
+  CHECK_THAT(v.problem, Catch::Contains("more than one loop"));
+}
+
+}  // namespace

@@ -22,21 +22,10 @@ using morphkit::CompatibleMesh;
 using morphkit::InvalidInput;
 using morphkit::Points2;
 using morphkit::PolygonWithHoles;
+using morphkit::test::euler_characteristic;
 using morphkit::test::random_blob;
 using morphkit::test::random_shape_with_holes;
 using morphkit::test::square_loop;
-
-int euler_characteristic(const CompatibleMesh& m) {
-  std::set<std::pair<int, int>> edges;
-  for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = m.triangles(f, k), b = m.triangles(f, (k + 1) % 3);
-      edges.emplace(std::min(a, b), std::max(a, b));
-    }
-  }
-  return static_cast<int>(m.source.rows() - static_cast<Eigen::Index>(edges.size()) +
-                          m.triangles.rows());
-}
 
 // Every input loop kept, in input order (points splitting its edges may lie between), at its
 // input positions in both meshes.

@@ -3,14 +3,18 @@
 /// @file
 /// Header-only helpers for the tests of shapes with holes: seeded random polygons with holes
 /// (holes near each other and near the outer loop) and a few fixed shapes.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <set>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/polygon_with_holes.h"
 #include "core/geometry/polygon_with_holes_problem.h"
+#include "core/triangulation/compatible_mesh.h"
 
 namespace morphkit::test {
 
@@ -53,6 +57,38 @@ inline PolygonWithHoles random_shape_with_holes(std::uint64_t seed, int outer,
     if (!polygon_with_holes_problem(S)) return S;
   }
   throw std::runtime_error("random_shape_with_holes: no valid shape in 1000 attempts");
+}
+
+/// A valid shape of `parts` parts: part k is random_shape_with_holes(seed + k, outer,
+/// hole_sizes[k % size]) moved to x = 2.6 k plus a random shift of up to 0.2 (parts at least
+/// 0.2 apart, so cuts and matching meet close neighbours). Loop orientations as there.
+inline std::vector<PolygonWithHoles> random_shape_of_parts(
+    std::uint64_t seed, int parts, int outer, const std::vector<std::vector<int>>& hole_sizes) {
+  std::mt19937_64 rng(seed);
+  std::vector<PolygonWithHoles> out;
+  for (int k = 0; k < parts; ++k) {
+    PolygonWithHoles S =
+        random_shape_with_holes(seed * 7919 + static_cast<std::uint64_t>(k), outer,
+                                hole_sizes[static_cast<std::size_t>(k) % hole_sizes.size()]);
+    const Eigen::RowVector2d shift(2.6 * k + uniform(rng, -0.2, 0.2), uniform(rng, -0.2, 0.2));
+    S.outer.rowwise() += shift;
+    for (Points2& h : S.holes) h.rowwise() += shift;
+    out.push_back(std::move(S));
+  }
+  return out;
+}
+
+/// V - E + F of the triangles of m (1 for a disk, parts minus holes in general).
+inline int euler_characteristic(const CompatibleMesh& m) {
+  std::set<std::pair<int, int>> edges;
+  for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.triangles(f, k), b = m.triangles(f, (k + 1) % 3);
+      edges.emplace(std::min(a, b), std::max(a, b));
+    }
+  }
+  return static_cast<int>(m.source.rows() - static_cast<Eigen::Index>(edges.size()) +
+                          m.triangles.rows());
 }
 
 /// Axis-aligned square loop [x0, x1] x [y0, y1], counter-clockwise (clockwise if cw).
