@@ -5,6 +5,10 @@
 #include <iterator>
 
 #include "core/errors.h"
+#include "core/geometry/vertex_components.h"
+#include "core/triangulation/check_compatible_mesh.h"
+#include "core/triangulation/mesh_components.h"
+#include "core/triangulation/mesh_loops.h"
 #include "formats/format_error.h"
 #include "formats/format_number.h"
 #include "formats/json_checker.h"
@@ -102,19 +106,61 @@ void write_triangles(std::ostream& out, const Triangles& F) {
   out << (F.rows() ? "\n  ],\n" : "],\n");
 }
 
-void write_loops(std::ostream& out, const std::vector<int>& boundary,
-                 const std::vector<std::vector<int>>& holes) {
-  out << "  \"boundary\": ";
-  write_loop(out, boundary, "  ");
-  if (!holes.empty()) {
-    out << ",\n  \"holes\": [";
-    for (std::size_t k = 0; k < holes.size(); ++k) {
-      out << (k ? ",\n    " : "\n    ");
-      write_loop(out, holes[k], "    ");
+// One part's loops: its outer loop and its holes.
+struct PartLoops {
+  std::vector<int> boundary;
+  std::vector<std::vector<int>> holes;
+};
+
+// "boundary" and any "holes" at `indent`, without the enclosing braces.
+void write_part_loops(std::ostream& out, const PartLoops& part, const std::string& indent) {
+  out << indent << "\"boundary\": ";
+  write_loop(out, part.boundary, indent.c_str());
+  if (!part.holes.empty()) {
+    out << ",\n" << indent << "\"holes\": [";
+    const std::string inner = indent + "  ";
+    for (std::size_t k = 0; k < part.holes.size(); ++k) {
+      out << (k ? ",\n" : "\n") << inner;
+      write_loop(out, part.holes[k], inner.c_str());
+    }
+    out << "\n" << indent << "]";
+  }
+}
+
+// Part 0's loops, then a "components" array of the further parts when there are any.
+void write_loops(std::ostream& out, const std::vector<PartLoops>& parts) {
+  write_part_loops(out, parts[0], "  ");
+  if (parts.size() > 1) {
+    out << ",\n  \"components\": [";
+    for (std::size_t k = 1; k < parts.size(); ++k) {
+      out << (k > 1 ? ",\n    {\n" : "\n    {\n");
+      write_part_loops(out, parts[k], "      ");
+      out << "\n    }";
     }
     out << "\n  ]";
   }
   out << "\n}\n";
+}
+
+void write_loops(std::ostream& out, const std::vector<int>& boundary,
+                 const std::vector<std::vector<int>>& holes) {
+  write_loops(out, {PartLoops{boundary, holes}});
+}
+
+// The loops of `mesh` part by part (mesh_components()) when it is a valid mesh of several parts
+// (check_compatible_mesh() keeps each part's loops consecutive, its outer loop first); else one
+// entry with the loops as they are.
+std::vector<PartLoops> part_loops(const CompatibleMesh& mesh) {
+  int count = 1;
+  vertex_components(mesh.triangles, static_cast<int>(mesh.source.rows()), &count);
+  if (count == 1 || !check_compatible_mesh(mesh).ok) return {PartLoops{mesh.boundary, mesh.holes}};
+  const std::vector<std::vector<int>> loops = mesh_loops(mesh);
+  std::vector<PartLoops> out;
+  for (const MeshComponent& c : mesh_components(mesh)) {
+    out.push_back({loops[static_cast<std::size_t>(c.outer)], {}});
+    for (const int h : c.holes) out.back().holes.push_back(loops[static_cast<std::size_t>(h)]);
+  }
+  return out;
 }
 
 std::vector<int> read_loop(const JsonChecker& check, const Json& v, const std::string& at,
@@ -151,7 +197,7 @@ KeyframeMesh read_any(const JsonChecker& check, const Json& root, int version,
                       std::vector<ShapeProvenance>* provenance) {
   KeyframeMesh mesh;
   std::vector<ShapeProvenance> p;
-  if (version < 3) {
+  if (version != 3) {
     for (const char* key : {"source", "target"}) {
       p.emplace_back();
       mesh.shapes.push_back(read_side(check, check.member(root, "", key), key, &p.back()));
@@ -171,10 +217,10 @@ KeyframeMesh read_any(const JsonChecker& check, const Json& root, int version,
   const long long n = mesh.shapes[0].rows();
   for (std::size_t k = 1; k < mesh.shapes.size(); ++k) {
     if (mesh.shapes[k].rows() != n) {
-      const std::string at = version < 3 ? std::string("target.vertices")
-                                         : JsonChecker::index("shapes", k) + ".vertices";
+      const std::string at = version != 3 ? std::string("target.vertices")
+                                          : JsonChecker::index("shapes", k) + ".vertices";
       check.fail(at, std::to_string(mesh.shapes[k].rows()) + " vertices, but " +
-                         (version < 3 ? std::string("source.vertices") : "shapes[0].vertices") +
+                         (version != 3 ? std::string("source.vertices") : "shapes[0].vertices") +
                          " has " + std::to_string(n));
     }
   }
@@ -196,11 +242,29 @@ KeyframeMesh read_any(const JsonChecker& check, const Json& root, int version,
     }
   }
   mesh.boundary = read_loop(check, check.member(root, "", "boundary"), "boundary", n);
-  if (const Json* holes = check.optional_member(root, "holes")) {
-    if (version < 2) check.fail("holes", "holes need \"version\": 2");
-    check.array(*holes, "holes");
-    for (std::size_t k = 0; k < holes->size(); ++k) {
-      mesh.holes.push_back(read_loop(check, (*holes)[k], JsonChecker::index("holes", k), n));
+  const auto read_holes = [&](const Json& object, const std::string& path) {
+    if (const Json* holes = check.optional_member(object, "holes")) {
+      const std::string at = JsonChecker::field(path, "holes");
+      if (version < 2) check.fail(at, "holes need \"version\": 2");
+      check.array(*holes, at);
+      for (std::size_t k = 0; k < holes->size(); ++k) {
+        mesh.holes.push_back(read_loop(check, (*holes)[k], JsonChecker::index(at, k), n));
+      }
+    }
+  };
+  read_holes(root, "");
+  const Json* components = check.optional_member(root, "components");
+  if (version == 4 && !components) check.fail("", "missing field \"components\" (version 4)");
+  if (components) {
+    if (version != 4) check.fail("components", "components need \"version\": 4");
+    check.array(*components, "components");
+    if (components->empty()) check.fail("components", "no part (one part is version 1 or 2)");
+    for (std::size_t k = 0; k < components->size(); ++k) {
+      const std::string at = JsonChecker::index("components", k);
+      const Json& part = check.object((*components)[k], at);
+      mesh.holes.push_back(read_loop(check, check.member(part, at, "boundary"),
+                                     JsonChecker::field(at, "boundary"), n));
+      read_holes(part, at);
     }
   }
   if (provenance) *provenance = std::move(p);
@@ -214,7 +278,7 @@ Json parse_mesh(const JsonChecker& check, std::istream& in, int* version) {
   if (type != "compatible_mesh") {
     check.fail("type", "expected \"compatible_mesh\", got \"" + type + "\"");
   }
-  *version = check.version(root, true, 3);
+  *version = check.version(root, true, 4);
   return root;
 }
 
@@ -224,7 +288,11 @@ void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
                                 const MeshProvenance& provenance) {
   check_writable(mesh);
   const MeshProvenance& p = provenance;
-  out << "{\n  \"type\": \"compatible_mesh\",\n  \"version\": " << (mesh.holes.empty() ? 1 : 2)
+  const std::vector<PartLoops> parts = part_loops(mesh);
+  out << "{\n  \"type\": \"compatible_mesh\",\n  \"version\": "
+      << (parts.size() > 1     ? 4
+          : mesh.holes.empty() ? 1
+                               : 2)
       << ",\n  \"num_input_vertices\": " << mesh.num_input_vertices << ",\n";
   write_side(out, "source", "  ", mesh.source,
              {p.source_file, p.source_image, p.source_image_width, p.source_image_height});
@@ -234,7 +302,7 @@ void write_compatible_mesh_json(std::ostream& out, const CompatibleMesh& mesh,
   out << ",\n";
   write_triangles(out, mesh.triangles);
   write_triangle_layers(out, mesh.layers);
-  write_loops(out, mesh.boundary, mesh.holes);
+  write_loops(out, parts);
 }
 
 void write_keyframe_mesh_json(std::ostream& out, const KeyframeMesh& mesh,

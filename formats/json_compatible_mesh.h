@@ -31,7 +31,9 @@ struct ShapeProvenance {
 
 /// Writes the compatible-mesh JSON (docs/formats.md, "type": "compatible_mesh"): "version": 1 for
 /// a mesh without holes (byte for byte the format of earlier releases), "version": 2 with a
-/// "holes" array (one vertex loop per hole) after "boundary".
+/// "holes" array (one vertex loop per hole) after "boundary", "version": 4 for a valid mesh of
+/// several parts (check_compatible_mesh(), mesh_components()): "boundary" and "holes" of part 0,
+/// then "components", one object per further part with its "boundary" and any "holes".
 /// Coordinates are printed in shortest round-trip form (at most 17 significant digits, exact),
 /// keys in a fixed order, one vertex or triangle per line; provenance fields only when non-empty.
 /// @throws InvalidInput if the counts differ, a coordinate is non-finite or an index is out of
@@ -60,14 +62,16 @@ void write_keyframe_mesh_json(std::ostream& out, const KeyframeMesh& mesh,
 /// @throws FormatError with the JSON path of the problem ("triangles[5][2]: integer 12 out of range
 ///   [0, 11]"), e.g. wrong "type", "version" other than 1..3, missing field, wrong type, target and
 ///   source vertex counts differing, num_input_vertices outside [3, #V], boundary or a hole
-///   shorter than 3, "holes" in a version 1 file, or a file over kMaxCompatibleMeshJsonBytes.
-///   Versions 1 and 2 are read; version 3 is refused unless it holds 2 shapes (it never does when
-///   written by write_keyframe_mesh_json()).
+///   shorter than 3, "holes" in a version 1 file, "components" other than in version 4 (where it
+///   is required), or a file over kMaxCompatibleMeshJsonBytes.
+///   Versions 1, 2 and 4 are read (version 4's parts flattened into mesh.holes: part 0's holes,
+///   then each further part's boundary and holes); version 3 is refused unless it holds 2 shapes
+///   (it never does when written by write_keyframe_mesh_json()).
 CompatibleMesh read_compatible_mesh_json(std::istream& in, const std::string& name,
                                          MeshProvenance* provenance = nullptr,
                                          const std::string& tool = "this tool");
 
-/// Reads a compatible-mesh JSON of any version: versions 1 and 2 as 2 shapes (source, target),
+/// Reads a compatible-mesh JSON of any version: versions 1, 2 and 4 as 2 shapes (source, target),
 /// version 3 as its "shapes" (at least 3). The same structural checks as
 /// read_compatible_mesh_json() (the layers of a posed mesh are not read); geometry is checked by
 /// check_keyframe_mesh(). @throws FormatError with the JSON path of the problem.

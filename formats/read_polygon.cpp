@@ -48,7 +48,7 @@ PolygonInput read_polygon(const std::string& path, const SilhouetteOptions& opti
     if (path != "-") check_file_size(path, kMaxPolygonJsonBytes);
     std::istringstream text(read_text_file(path, kMaxPolygonJsonBytes));
     PolygonInput input;
-    input.polygon = read_polygon_json(text, input_name(path), &input.holes);
+    input.polygon = read_polygon_json(text, input_name(path), &input.holes, &input.more_parts);
     input.kind = "json";
     return input;
   }

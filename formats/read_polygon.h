@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/geometry/polygon.h"
+#include "core/geometry/polygon_with_holes.h"
 
 namespace morphkit {
 
@@ -29,8 +30,12 @@ struct PolygonInput {
   std::vector<Points2> holes;  ///< one loop per hole: JSON in file order; images clockwise in
                                ///< the raw numbers (opposite to `polygon`), sorted by top-most
                                ///< then left-most vertex, each starting there
+  /// Further parts (part 0 is `polygon` and `holes`): JSON version 3 "components" after the
+  /// first, in file order; images every part of at least min_area besides the largest, sorted
+  /// by top-most, then left-most vertex, oriented like `polygon` and `holes`
+  std::vector<PolygonWithHoles> more_parts;
   /// What was ignored, one line each, for the caller to print (always, not only with -v):
-  /// images: parts other than the largest, holes and parts below min_area.
+  /// images: holes and parts below min_area.
   std::vector<std::string> notes;
   std::string kind;      ///< "json" or "image"
   int image_width = 0;   ///< for images: width in pixels
@@ -41,9 +46,10 @@ struct PolygonInput {
 /// formats/silhouette.h; JSON files are limited by kMaxPolygonJsonBytes).
 constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{256} << 20;
 
-/// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...], "holes": [...]}`, see
-/// docs/formats.md) or from a silhouette image (.png, .gif, .pgm, .bmp...): the largest outer
-/// contour of the thresholded mask and its holes (read_silhouette()).
+/// Reads a polygon from a JSON file (`{"polygon": [[x, y], ...], "holes": [...]}` or several
+/// "components", see docs/formats.md) or from a silhouette image (.png, .gif, .pgm, .bmp...):
+/// every outer contour of the thresholded mask of at least min_area, with its holes
+/// (read_silhouette()).
 /// The format is chosen by extension; "-" reads JSON from stdin.
 /// @throws FormatError naming the file and the problem (missing, not JSON, wrong field types,
 ///   empty image, no shape in the image, a file over the size limits, ...). Geometric validity is

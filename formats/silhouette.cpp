@@ -260,10 +260,19 @@ std::string where(const Contour& c) {
   return "(" + std::to_string(top_left->x) + ", " + std::to_string(top_left->y) + ")";
 }
 
+// A further part: its outer contour and holes, cleaned like the largest part's.
+struct TracedPart {
+  Contour outer;
+  std::vector<Contour> holes;
+};
+
 // The holes of the largest part (RETR_CCOMP: the children of the largest top-level contour),
-// cleaned like the outer contour; every ignored part and hole goes to `notes`.
+// cleaned like the outer contour; with `others`, every further part of at least min_area too
+// (islands in holes included: RETR_CCOMP puts them at the top level). Every ignored part and
+// hole goes to `notes`.
 std::vector<Contour> traced_holes(const cv::Mat& padded, double min_area,
-                                  std::vector<std::string>* notes) {
+                                  std::vector<std::string>* notes,
+                                  std::vector<TracedPart>* others = nullptr) {
   std::vector<Contour> all;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(padded, all, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE,
@@ -281,26 +290,34 @@ std::vector<Contour> traced_holes(const cv::Mat& padded, double min_area,
   const auto note = [&](const std::string& line) {
     if (notes) notes->push_back(line);
   };
+  const auto holes_of = [&](int part) {
+    std::vector<Contour> holes;
+    for (int i = hierarchy[part][2]; i >= 0; i = hierarchy[i][0]) {
+      const double area = cv::contourArea(all[i]);
+      Contour hole = without_pinches(clean_cyclic(all[i], false));
+      if (area < min_area || hole.size() < 3) {
+        note("ignored a hole of " + area_text(area) + " px^2 at " + where(all[i]) +
+             " (below the minimum area of " + area_text(min_area) + " px^2)");
+        continue;
+      }
+      holes.push_back(std::move(hole));
+    }
+    return holes;
+  };
   for (const int i : top_index) {
     if (i == chosen) continue;
     const double area = cv::contourArea(all[i]);
-    note("ignored a part of " + area_text(area) + " px^2 at " + where(all[i]) +
-         (area < min_area ? " (below the minimum area of " + area_text(min_area) + " px^2)"
-                          : " (only the largest part is kept: several parts are not supported "
-                            "yet)"));
-  }
-  std::vector<Contour> holes;
-  for (int i = hierarchy[chosen][2]; i >= 0; i = hierarchy[i][0]) {
-    const double area = cv::contourArea(all[i]);
-    Contour hole = without_pinches(clean_cyclic(all[i], false));
-    if (area < min_area || hole.size() < 3) {
-      note("ignored a hole of " + area_text(area) + " px^2 at " + where(all[i]) +
-           " (below the minimum area of " + area_text(min_area) + " px^2)");
+    Contour outer = without_pinches(clean_cyclic(all[i], false));
+    if (others && area >= min_area && outer.size() >= 3) {
+      others->push_back({std::move(outer), holes_of(i)});
       continue;
     }
-    holes.push_back(std::move(hole));
+    note("ignored a part of " + area_text(area) + " px^2 at " + where(all[i]) +
+         (area < min_area || others
+              ? " (below the minimum area of " + area_text(min_area) + " px^2)"
+              : " (only the largest part is kept: several parts are not supported yet)"));
   }
-  return holes;
+  return holes_of(chosen);
 }
 
 // Outer loop and holes simplified with one tolerance, halved until the whole shape is valid
@@ -321,11 +338,17 @@ PolygonWithHoles simplified_shape(const Contour& outer, const std::vector<Contou
   }
 }
 
+// Loops sorted by their first (top-most, then left-most) vertex.
+bool top_left_first(const Points2& a, const Points2& b) {
+  return a(0, 1) != b(0, 1) ? a(0, 1) < b(0, 1) : a(0, 0) < b(0, 0);
+}
+
 }  // namespace
 
 Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& options,
                          const std::string& name, std::vector<Points2>* holes,
-                         std::vector<std::string>* notes) {
+                         std::vector<std::string>* notes,
+                         std::vector<PolygonWithHoles>* more_parts) {
   if (!(options.simplify_tolerance >= 0.0)) {
     throw InvalidInput("silhouette simplify tolerance must be >= 0");
   }
@@ -350,14 +373,25 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
                                 std::to_string(options.threshold) + ") in the image");
   }
   const Contour traced = without_pinches(clean_cyclic(largest_contour(contours), false));
+  std::vector<TracedPart> others;
   const std::vector<Contour> hole_contours =
-      holes ? traced_holes(padded, options.min_area, notes) : std::vector<Contour>();
+      holes ? traced_holes(padded, options.min_area, notes, more_parts ? &others : nullptr)
+            : std::vector<Contour>();
+  if (more_parts) {
+    for (const TracedPart& part : others) {
+      PolygonWithHoles shape = simplified_shape(part.outer, part.holes, options.simplify_tolerance);
+      std::sort(shape.holes.begin(), shape.holes.end(), top_left_first);
+      more_parts->push_back(std::move(shape));
+    }
+    std::sort(more_parts->begin(), more_parts->end(),
+              [](const PolygonWithHoles& a, const PolygonWithHoles& b) {
+                return top_left_first(a.outer, b.outer);
+              });
+  }
   if (!hole_contours.empty() && traced.size() >= 3) {
     PolygonWithHoles shape = simplified_shape(traced, hole_contours, options.simplify_tolerance);
     *holes = std::move(shape.holes);
-    std::sort(holes->begin(), holes->end(), [](const Points2& a, const Points2& b) {
-      return a(0, 1) != b(0, 1) ? a(0, 1) < b(0, 1) : a(0, 0) < b(0, 0);
-    });
+    std::sort(holes->begin(), holes->end(), top_left_first);
     return shape.outer;
   }
   Contour contour = traced;
@@ -374,7 +408,8 @@ Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& option
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options) {
   const GreyImage image = decode_silhouette_image(read_text_file(path, kMaxImageFileBytes), path);
   PolygonInput input;
-  input.polygon = trace_silhouette(image, options, path, &input.holes, &input.notes);
+  input.polygon =
+      trace_silhouette(image, options, path, &input.holes, &input.notes, &input.more_parts);
   input.kind = "image";
   input.image_width = image.width;
   input.image_height = image.height;

@@ -33,12 +33,19 @@ namespace morphkit {
 ///   the caller's validation reports it). When null, holes are not traced (the shape is filled).
 /// @param notes  when holes is not null: one line per ignored part or hole (area, top-left
 ///   point, why), for the caller to print.
+/// @param more_parts  when not null (with holes not null): receives every further part (top-level
+///   contour of RETR_CCOMP besides the largest, islands inside holes included) enclosing at least
+///   options.min_area square pixels, each with its holes, traced, cleaned and simplified like
+///   the largest (one tolerance per part, halved until that part is valid; the caller checks the
+///   parts together), sorted like the holes by their top-most, then left-most vertex. Smaller
+///   parts are named in `notes`. When null, only the largest part is kept (the others noted).
 /// @throws FormatError for an empty image, no foreground pixel, or a largest shape that leaves
 ///   fewer than 3 vertices. @throws InvalidInput for a negative tolerance or minimum area or a
 ///   threshold not in 0..255.
 Points2 trace_silhouette(const GreyImage& image, const SilhouetteOptions& options,
                          const std::string& name, std::vector<Points2>* holes = nullptr,
-                         std::vector<std::string>* notes = nullptr);
+                         std::vector<std::string>* notes = nullptr,
+                         std::vector<PolygonWithHoles>* more_parts = nullptr);
 
 /// Limits on silhouette images (decompression bombs): at most kMaxImageSide pixels a side and
 /// kMaxImagePixels in all (8192 x 8192), checked from the header before decoding.
@@ -46,7 +53,7 @@ constexpr int kMaxImageSide = 32768;
 constexpr long long kMaxImagePixels = 1LL << 26;
 
 /// Reads an image file (PNG, JPEG, GIF, BMP or PNM: decode_image() with ImageMode::kGrey) as grey
-/// levels and traces it with trace_silhouette(), holes and notes included.
+/// levels and traces it with trace_silhouette(), holes, further parts and notes included.
 /// @throws FormatError if the file is missing, cannot be decoded, is over the size limits above,
 ///   or holds no usable shape.
 PolygonInput read_silhouette(const std::string& path, const SilhouetteOptions& options);

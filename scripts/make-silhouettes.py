@@ -4,10 +4,12 @@
 
 White shape on black, like the Kimia database: human.png and airplane.png (128x128, the demo pair),
 blob.pgm and cross.pgm (32x32, plain-text PGM, used by the CLI tests), ring.png and frame.png
-(64x64, shapes with one hole each, for the CLI tests of holes). Also colour textures in the
+(64x64, shapes with one hole each, for the CLI tests of holes), discs.png and blocks.png (64x64,
+two parts each, the left one with a hole, for the CLI tests of several parts). Also colour textures in the
 same pixel frame as the demo pair, human_texture.png and airplane_texture.png (RGB, 128x128), which
 morph-render maps onto the morph. With --batch DIR it writes instead the small silhouette folder
-of the batch workflow test (workflow/Snakefile) into DIR.
+of the batch workflow test (workflow/Snakefile) into DIR: two humans, two airplanes, two empty
+images, two shapes of two parts with holes and a pair differing in topology.
 Re-running it rewrites the same bytes.
 """
 import math
@@ -67,6 +69,12 @@ BATCH = {
     "airplane_2": lambda x, y: airplane(x, y, sweep=14),
     "empty_1": lambda x, y: False,
     "empty_2": lambda x, y: False,
+    # shapes with holes and two parts each (discs and blocks at twice their size), and a class
+    # whose two shapes differ in topology (a ring of one part against the two parts of discs)
+    "parts_1": lambda x, y: discs(x / 2, y / 2),
+    "parts_2": lambda x, y: blocks(x / 2, y / 2),
+    "mixed_1": lambda x, y: ring(x / 2, y / 2),
+    "mixed_2": lambda x, y: discs(x / 2, y / 2),
 }
 
 
@@ -89,6 +97,18 @@ def ring(x, y):
 def frame(x, y):
     """A square frame (one square hole), off-centre so that the two holes differ in place."""
     return 6 <= x <= 56 and 8 <= y <= 58 and not (26 <= x <= 44 and 22 <= y <= 40)
+
+
+def discs(x, y):
+    """Two parts: a ring (one hole) on the left, a solid disc on the right."""
+    left = (x - 18) ** 2 + (y - 30) ** 2
+    return 6 ** 2 <= left <= 13 ** 2 or (x - 48) ** 2 + (y - 34) ** 2 <= 11 ** 2
+
+
+def blocks(x, y):
+    """Two parts: a square frame (one square hole) on the left, a solid square on the right."""
+    frame = 4 <= x <= 30 and 16 <= y <= 42 and not (12 <= x <= 22 and 24 <= y <= 34)
+    return frame or (38 <= x <= 58 and 20 <= y <= 40)
 
 
 def human_colour(x, y):
@@ -165,6 +185,8 @@ def main():
     write_png(os.path.join(out, "airplane_texture.png"), colour_raster(airplane_colour, 128), 2)
     write_png(os.path.join(out, "ring.png"), raster(ring, 64))
     write_png(os.path.join(out, "frame.png"), raster(frame, 64))
+    write_png(os.path.join(out, "discs.png"), raster(discs, 64))
+    write_png(os.path.join(out, "blocks.png"), raster(blocks, 64))
     write_plain_pgm(os.path.join(out, "blob.pgm"), raster(blob, 32))
     write_plain_pgm(os.path.join(out, "cross.pgm"), raster(cross, 32))
     return 0

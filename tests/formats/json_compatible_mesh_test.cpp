@@ -145,7 +145,7 @@ TEST_CASE("read_compatible_mesh_json: malformed input gives FormatError with the
       {"\"type\": \"compatible_mesh\"", "\"type\": \"polygon\"",
        "type: expected \"compatible_mesh\", got \"polygon\""},
       {"\"type\": \"compatible_mesh\",", "", "missing field \"type\""},
-      {"\"version\": 1", "\"version\": 4", "version: unsupported version 4"},
+      {"\"version\": 1", "\"version\": 5", "version: unsupported version 5"},
       {"\"version\": 1,", "", "missing field \"version\""},
       {"\"num_input_vertices\": 4", "\"num_input_vertices\": 9",
        "num_input_vertices: 9 exceeds the number of vertices (5)"},
@@ -276,7 +276,7 @@ TEST_CASE("keyframe mesh JSON: malformed version 3 files name the JSON path") {
   const std::string text = written_keyframes(three_shape_fan(5));
   CHECK_THROWS_WITH(read_keyframes(replaced(text, "\"shapes\"", "\"shapez\"")),
                     Catch::Contains("missing"));
-  CHECK_THROWS_WITH(read_keyframes(replaced(text, "\"version\": 3", "\"version\": 4")),
+  CHECK_THROWS_WITH(read_keyframes(replaced(text, "\"version\": 3", "\"version\": 5")),
                     Catch::Contains("version"));
   // Drop the last vertex of the last shape: counts differ.
   const std::size_t last = text.rfind("\"vertices\"");
@@ -291,4 +291,49 @@ TEST_CASE("keyframe mesh JSON: malformed version 3 files name the JSON path") {
   CHECK_THROWS_AS(write_keyframe_mesh_json(out, KeyframeMesh{}), InvalidInput);
   CHECK_THROWS_AS(write_keyframe_mesh_json(out, three_shape_fan(5), {{}, {}}), InvalidInput);
   CHECK(out.str().empty());
+}
+
+#include "core/triangulation/check_compatible_mesh.h"
+#include "core/triangulation/compatible_triangulation_of_parts.h"
+
+namespace {
+
+// Two squares, the second with a square hole, as one mesh of two parts.
+CompatibleMesh two_part_mesh() {
+  Points2 a(4, 2), b(4, 2), h(4, 2);
+  a << 0, 0, 1, 0, 1, 1, 0, 1;
+  b << 2, 0, 5, 0, 5, 3, 2, 3;
+  h << 3, 1, 3, 2, 4, 2, 4, 1;
+  return morphkit::compatible_triangulation_of_parts({{a, {}}, {b, {h}}}, {{a, {}}, {b, {h}}});
+}
+
+}  // namespace
+
+TEST_CASE("compatible-mesh JSON of several parts: version 4 components, exact round trip") {
+  const CompatibleMesh mesh = two_part_mesh();
+  REQUIRE(morphkit::check_compatible_mesh(mesh).ok);
+  const std::string text = written(mesh);
+  CHECK(text.find("\"version\": 4,") != std::string::npos);
+  CHECK(text.find("\n  \"components\": [\n    {\n      \"boundary\": [") != std::string::npos);
+  CHECK(text.find("\n  \"holes\"") == std::string::npos);  // part 0 has no hole
+  const CompatibleMesh back = read_text(text);
+  CHECK(back.boundary == mesh.boundary);
+  CHECK(back.holes == mesh.holes);  // flattened: part 1's outer loop, then its hole
+  CHECK(morphkit::check_compatible_mesh(back).ok);
+  CHECK(written(back) == text);
+}
+
+TEST_CASE("compatible-mesh JSON of several parts: components only in version 4") {
+  const std::string text = written(two_part_mesh());
+  CHECK_THAT(test::format_error_message(
+                 [&] { read_text(replaced(text, "\"version\": 4", "\"version\": 2")); }),
+             Catch::Contains("components: components need \"version\": 4"));
+  CHECK_THAT(test::format_error_message(
+                 [&] { read_text(replaced(text, "\"components\"", "\"componentz\"")); }),
+             Catch::Contains("missing field \"components\" (version 4)"));
+  CHECK_THAT(test::format_error_message([&] {
+               read_text(replaced(text, "\"components\": [\n    {\n      \"boundary\"",
+                                  "\"components\": [\n    {\n      \"boundar\""));
+             }),
+             Catch::Contains("components[0]: missing field \"boundary\""));
 }

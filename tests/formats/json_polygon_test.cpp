@@ -80,7 +80,7 @@ TEST_CASE("read_polygon_json: malformed input names the file and the JSON path")
       {"{\"polygon\": [[0, 0], [1, \"2\"]]}",
        "p.json: polygon[1][1]: expected a number, got string"},
       {"{\"polygon\": [[null, 0]]}", "p.json: polygon[0][0]: expected a number, got null"},
-      {"{\"version\": 3, \"polygon\": []}", "p.json: version: unsupported version 3"},
+      {"{\"version\": 4, \"polygon\": []}", "p.json: version: unsupported version 4"},
       {"{\"version\": \"1\", \"polygon\": []}", "p.json: version: unsupported version \"1\""},
       {"{\"polygon\": [[1e400, 0]]}", "p.json: not valid JSON: number overflow"},
   };
@@ -136,8 +136,62 @@ TEST_CASE("polygon JSON with holes: never silently filled, and checked like the 
       }),
       Catch::Contains("holes[0][1][1]"));
   CHECK_THAT(test::format_error_message(
-                 [&] { read_holes(R"({"version": 3, "polygon": [[0, 0], [9, 0], [0, 9]]})"); }),
-             Catch::Contains("this build reads version 1 to 2"));
+                 [&] { read_holes(R"({"version": 4, "polygon": [[0, 0], [9, 0], [0, 9]]})"); }),
+             Catch::Contains("this build reads version 1 to 3"));
   read_holes(R"({"polygon": [[0, 0], [9, 0], [0, 9]], "holes": []})");
   CHECK(holes.empty());
+}
+
+TEST_CASE("polygon JSON of several parts: version 3 components, exact round trip") {
+  Points2 P(4, 2), H(3, 2), R(3, 2);
+  P << 0, 0, 10, 0, 10, 10, 0, 10;
+  H << 2, 2, 3, 5, 4.25, 2;
+  R << 20, 0, 25, 0, 20, 5;
+  const std::vector<PolygonWithHoles> more{{R, {}}, {(P.array() + 30.0).matrix(), {H}}};
+  std::ostringstream out;
+  write_polygon_json(out, P, {H}, more);
+  const std::string text = out.str();
+  CHECK(text.find("\"version\": 3,\n  \"components\": [\n    {\n      \"polygon\": [\n") !=
+        std::string::npos);
+  std::istringstream in(text);
+  std::vector<Points2> holes;
+  std::vector<PolygonWithHoles> parts;
+  CHECK(read_polygon_json(in, "p.json", &holes, &parts) == P);
+  REQUIRE(holes.size() == 1);
+  CHECK(holes[0] == H);
+  REQUIRE(parts.size() == 2);
+  CHECK(parts[0].outer == R);
+  CHECK(parts[0].holes.empty());
+  CHECK(parts[1].holes.at(0) == H);
+  std::ostringstream again;
+  write_polygon_json(again, P, holes, parts);
+  CHECK(again.str() == text);
+}
+
+TEST_CASE("polygon JSON of several parts: never silently dropped, malformed names the path") {
+  const std::string two =
+      R"({"version": 3, "components": [{"polygon": [[0, 0], [1, 0], [0, 1]]},
+                                       {"polygon": [[5, 0], [6, 0], [5, 1]]}]})";
+  std::vector<Points2> holes;
+  const auto message = [&](const std::string& text, std::vector<PolygonWithHoles>* parts) {
+    return test::format_error_message([&] {
+      std::istringstream in(text);
+      read_polygon_json(in, "p.json", &holes, parts);
+    });
+  };
+  CHECK_THAT(message(two, nullptr),
+             Catch::Contains("p.json: components: this reader takes a shape of one part"));
+  std::vector<PolygonWithHoles> parts;
+  CHECK_THAT(message(R"({"version": 2, "components": []})", &parts),
+             Catch::Contains("components: components need \"version\": 3"));
+  CHECK_THAT(message(R"({"version": 3, "components": []})", &parts),
+             Catch::Contains("components: no part"));
+  CHECK_THAT(message(R"({"version": 3, "polygon": [], "components": [{}]})", &parts),
+             Catch::Contains("no top-level"));
+  CHECK_THAT(message(R"({"version": 3, "components": [{"polygon": [[0, 0], [1, "x"]]}]})", &parts),
+             Catch::Contains("components[0].polygon[1][1]"));
+  // One part in "components" needs no more_parts.
+  std::istringstream one(
+      R"({"version": 3, "components": [{"polygon": [[0, 0], [1, 0], [0, 1]]}]})");
+  CHECK(read_polygon_json(one, "p.json").rows() == 3);
 }

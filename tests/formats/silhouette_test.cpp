@@ -284,3 +284,33 @@ TEST_CASE("trace_silhouette: small holes and extra parts are ignored and named, 
   CHECK(holes.size() == 2);
   CHECK(notes.size() == 2);  // the parts
 }
+
+TEST_CASE("trace_silhouette: with more_parts every part above the minimum area is kept") {
+  GreyImage image = blank(60, 40);
+  fill_rect(image, 5, 5, 34, 34);
+  fill_rect(image, 20, 20, 27, 27, 0);  // a hole of part 0
+  fill_rect(image, 45, 5, 54, 14);      // a second part, 10 x 10 pixels
+  fill_rect(image, 47, 7, 51, 11, 0);   // its hole
+  fill_rect(image, 50, 30, 50, 30);     // a 1-pixel part, below the minimum area
+  fill_rect(image, 23, 23, 24, 24);     // an island inside part 0's hole, 2 x 2: 1 px^2, noted
+  std::vector<Points2> holes;
+  std::vector<std::string> notes;
+  std::vector<PolygonWithHoles> more;
+  const Points2 P = trace_silhouette(image, {}, "x.png", &holes, &notes, &more);
+  CHECK(P == trace_silhouette(image, {}, "x.png", &holes, nullptr));  // part 0 as before
+  REQUIRE(more.size() == 1);
+  CHECK(more[0].outer.col(0).minCoeff() == 45);
+  CHECK(signed_area2(more[0].outer) > 0);
+  REQUIRE(more[0].holes.size() == 1);
+  CHECK(signed_area2(more[0].holes[0]) < 0);
+  REQUIRE(notes.size() == 2);
+  std::sort(notes.begin(), notes.end());
+  CHECK(notes[0] == "ignored a part of 0.0 px^2 at (50, 30) (below the minimum area of 8.0 px^2)");
+  CHECK(notes[1] == "ignored a part of 1.0 px^2 at (23, 23) (below the minimum area of 8.0 px^2)");
+  SilhouetteOptions keep_all;
+  keep_all.min_area = 0.0;
+  more.clear();
+  holes.clear();
+  trace_silhouette(image, keep_all, "x.png", &holes, &notes, &more);
+  CHECK(more.size() == 2);  // the island joins; the 1-pixel part traces to 1 point (noted)
+}
