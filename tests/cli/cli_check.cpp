@@ -2,7 +2,7 @@
 // cli-check: the reader side of the CLI tests (tests/cli/run_tool.cmake). Exit 0 when the file
 // is what the test expects, 1 with one line on stderr otherwise.
 //   cli-check mesh FILE [--input-vertices N] [--source P.json] [--target Q.json] [--min-steiner K]
-//                       [--holes H]              (exactly H holes; default any)
+//                       [--holes H] [--parts C]  (exactly H holes in all, C parts; default any)
 //   cli-check keyframes FILE [--shapes K] [--input-vertices N] [--shape P.json]...
 //                                            (a keyframe mesh of any version, valid in all K
 //                                            shapes; the i-th --shape equal to shape i's rows)
@@ -33,6 +33,7 @@
 #include "core/interpolation/frame_quality.h"
 #include "core/triangulation/check_compatible_mesh.h"
 #include "core/triangulation/check_keyframe_mesh.h"
+#include "core/triangulation/mesh_components.h"
 #include "formats/binary_gp_model.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/json_gp_model.h"
@@ -93,11 +94,17 @@ morphkit::CompatibleMesh read_valid_mesh(const std::string& file) {
 }
 
 void check_mesh(const std::string& file, int input_vertices, const std::string& source,
-                const std::string& target, int min_steiner, int holes) {
+                const std::string& target, int min_steiner, int holes, int parts) {
   const morphkit::CompatibleMesh mesh = read_valid_mesh(file);
+  const int num_parts = static_cast<int>(morphkit::mesh_components(mesh).size());
+  const int num_holes = static_cast<int>(mesh.holes.size()) + 1 - num_parts;
   if (holes >= 0) {
-    expect(static_cast<int>(mesh.holes.size()) == holes,
-           std::to_string(mesh.holes.size()) + " holes, expected " + std::to_string(holes));
+    expect(num_holes == holes,
+           std::to_string(num_holes) + " holes, expected " + std::to_string(holes));
+  }
+  if (parts >= 0) {
+    expect(num_parts == parts,
+           std::to_string(num_parts) + " parts, expected " + std::to_string(parts));
   }
   if (input_vertices >= 0) {
     expect(mesh.num_input_vertices == input_vertices,
@@ -309,7 +316,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string file, source, target;
   std::string mesh_file, side = "source";
-  int input_vertices = -1, min_steiner = 0, holes = -1;
+  int input_vertices = -1, min_steiner = 0, holes = -1, parts = -1;
   std::vector<std::string> keys;
   CLI::App* mesh = app.add_subcommand("mesh", "A compatible-mesh JSON that must be valid");
   mesh->add_option("FILE", file)->required();
@@ -318,6 +325,7 @@ int main(int argc, char** argv) {
   mesh->add_option("--target", target, "polygon JSON equal to the first target rows");
   mesh->add_option("--min-steiner", min_steiner);
   mesh->add_option("--holes", holes, "the mesh must have exactly this many holes");
+  mesh->add_option("--parts", parts, "the mesh must have exactly this many parts");
   int shape_count = -1;
   std::vector<std::string> shape_files;
   CLI::App* keyframes = app.add_subcommand("keyframes", "A keyframe mesh JSON, valid in all K");
@@ -365,7 +373,7 @@ int main(int argc, char** argv) {
   gp_model->add_option("--same-as", other, "a model file holding the same model");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner, holes);
+    if (mesh->parsed()) check_mesh(file, input_vertices, source, target, min_steiner, holes, parts);
     if (keyframes->parsed()) check_keyframes(file, shape_count, input_vertices, shape_files);
     if (report->parsed()) check_report(file, keys);
     if (obj->parsed()) check_obj(file, mesh_file, side, flip_y, uv_frame, uv_side, mtllib);

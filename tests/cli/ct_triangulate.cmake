@@ -179,9 +179,9 @@ cli_test(${ct} "holes: silhouettes keep their holes, specks named on stderr"
   STDERR any
   STDERR_REGEX "warning: .*ring\\.png: ignored a part of 1\\.0 px\\^2 .*\n.*warning: .*ring\\.png: ignored a hole of 2\\.0 px\\^2"
   CHECK1 mesh @OUT@/mesh.json --holes 1)
-cli_test(${ct} "holes: --min-area 0 keeps the speck hole, so the counts differ" RC 3 OUT_EMPTY
+cli_test(${ct} "holes: --min-area 0 keeps the speck part, so the counts differ" RC 3 OUT_EMPTY
   ARGS ${S}/ring.png ${S}/frame.png --min-area 0 -o @OUT@/mesh.json
-  STDERR any STDERR_REGEX "error: .*ring\\.png has 2 holes but .*frame\\.png has 1 hole")
+  STDERR any STDERR_REGEX "error: .*ring\\.png has 2 parts but .*frame\\.png has 1 part")
 cli_test(${ct} "holes: mismatched topology names both counts" RC 3 OUT_EMPTY
   ARGS ${P}/frame_hole.json ${P}/square.json -o @OUT@/mesh.json --report @OUT@/report.json
   STDERR_REGEX "frame_hole\\.json has 1 hole but .*square\\.json has 0 holes")
@@ -196,6 +196,36 @@ foreach(bad "hole_outside:hole 0 is outside the outer loop"
     ARGS ${B}/${file}.json ${P}/frame_hole.json -o @OUT@/mesh.json
     STDERR_REGEX "${file}\\.json: ${message}")
 endforeach()
+
+# --- shapes of several parts (polygon JSON version 3; compatible mesh version 4)
+cli_test(${ct} "parts: a frame and a square against a disc and a ring, matched by hole count"
+  ARGS ${P}/frame_and_square.json ${P}/disc_and_ring.json --check -v -o @OUT@/mesh.json
+       --report @OUT@/report.json --obj @OUT@/m
+  STDERR any
+  STDERR_REGEX "parts: source part 0 -> target part 1 .*parts: source part 1 -> target part 0"
+  FILES @OUT@/m_source.obj @OUT@/m_target.obj
+  CHECK1 mesh @OUT@/mesh.json --parts 2 --holes 1
+  CHECK2 report @OUT@/report.json parts=2 holes=1)
+cli_test(${ct} "parts: two squares against each other"
+  ARGS ${P}/two_squares.json ${P}/two_squares.json -o @OUT@/mesh.json
+  CHECK1 mesh @OUT@/mesh.json --parts 2 --holes 0 --input-vertices 8)
+cli_test(${ct} "parts: silhouettes of two parts each keep both"
+  ARGS ${S}/discs.png ${S}/blocks.png -o @OUT@/mesh.json --picture @OUT@/mesh.png
+  FILES @OUT@/mesh.png
+  CHECK1 mesh @OUT@/mesh.json --parts 2 --holes 1)
+cli_test(${ct} "parts: mismatched part counts name both counts" RC 3 OUT_EMPTY
+  ARGS ${S}/discs.png ${S}/frame.png -o @OUT@/mesh.json
+  STDERR any STDERR_REGEX "error: .*discs\\.png has 2 parts but .*frame\\.png has 1 part")
+cli_test(${ct} "parts: mismatched hole counts in matched parts name both counts" RC 3 OUT_EMPTY
+  ARGS ${P}/frame_and_square.json ${P}/two_squares.json -o @OUT@/mesh.json
+  STDERR_REGEX "frame_and_square\\.json part 0 has 1 hole but its match in .*two_squares\\.json, part [01], has 0 holes")
+cli_test(${ct} "parts: --anchors with several parts is refused" RC 3 OUT_EMPTY
+  ARGS ${P}/two_squares.json ${P}/two_squares.json --anchors ${B}/anchors_square_hexagon.json
+       -o @OUT@/mesh.json
+  STDERR_REGEX "anchors_square_hexagon\\.json: --anchors pin one outer loop; the shapes have 2 parts")
+cli_test(${ct} "parts: overlapping parts are refused" RC 3 OUT_EMPTY
+  ARGS ${B}/parts_overlapping.json ${P}/two_squares.json -o @OUT@/mesh.json
+  STDERR_REGEX "parts_overlapping\\.json: parts 0 and 1 cross at")
 
 # --- the tools after ct-triangulate on meshes with holes (issue 22): hole loops are boundaries
 set(ring @DATA@/arap-interp/ring_frame_png.json)

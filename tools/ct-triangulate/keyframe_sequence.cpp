@@ -39,6 +39,11 @@ ShapeSequence read_shape_sequence(const Args& a, const Log& log) {
   s.files.insert(s.files.end(), a.more.begin(), a.more.end());
   for (const std::string& file : s.files) {
     s.inputs.push_back(read_shape(file, a, log));
+    if (!s.inputs.back().more_parts.empty()) {
+      throw InvalidInput(file +
+                         ": the shape has several parts: keyframe sequences of shapes of "
+                         "several parts are not supported yet");
+    }
     if (!s.inputs.back().holes.empty()) {
       throw InvalidInput(file + ": the shape has " + std::to_string(s.inputs.back().holes.size()) +
                          " hole(s): keyframe sequences of shapes with holes are not supported yet");

@@ -6,7 +6,8 @@
 #include <string>
 
 #include "core/errors.h"
-#include "core/triangulation/compatible_triangulation_with_holes.h"
+#include "core/triangulation/compatible_triangulation_of_parts.h"
+#include "core/triangulation/mesh_components.h"
 #include "core/triangulation/mesh_quality.h"
 #include "formats/json_compatible_mesh.h"
 #include "formats/mesh_picture.h"
@@ -49,7 +50,9 @@ Report make_report(const Args& a, const Correspondence& c, const CompatibleMesh&
   r.set("stats.link_path_steiner", stats.link_path_steiner);
   r.set("stats.interior_steiner", stats.interior_steiner);
   if (!mesh.holes.empty()) {  // only with holes, so that reports on simple shapes stay as they were
-    r.set("holes", static_cast<int>(mesh.holes.size()));
+    const int parts = static_cast<int>(mesh_components(mesh).size());
+    if (parts > 1) r.set("parts", parts);
+    r.set("holes", static_cast<int>(mesh.holes.size()) + 1 - parts);
     r.set("stats.straight_cuts", cuts.straight_cuts);
     r.set("stats.link_cuts", cuts.link_cuts);
     r.set("stats.cut_steiner", cuts.cut_steiner);
@@ -66,13 +69,15 @@ int run(const Args& a) {
   log.info("read " + std::to_string(src.polygon.rows()) + " and " +
            std::to_string(tgt.polygon.rows()) + " vertices (" + src.kind + ", " + tgt.kind + "), " +
            std::to_string(src.holes.size()) + " and " + std::to_string(tgt.holes.size()) +
-           " holes");
+           " holes" +
+           (shapes.P.size() > 1 ? " in part 0, " + std::to_string(shapes.P.size()) + " parts"
+                                : std::string()));
   const Correspondence& c = shapes.outer;
   const std::string n = std::to_string(c.source.rows());
   log.info("correspondence: " + c.method + ", " + n + " vertices" +
            (c.target_reversed ? ", target reversed" : "") +
            (c.method == "automatic" ? ", target shift " + std::to_string(c.target_shift) : ""));
-  for (const std::string& line : shapes.hole_lines) log.info("holes: " + line);
+  for (const std::string& line : shapes.lines) log.info(line);
 
   CompatibleTriangulationOptions options = a.triangulation;
   CompatibleTriangulationStats stats;
@@ -80,12 +85,12 @@ int run(const Args& a) {
   ProgressBar bar(log, "triangulating");
   options.progress = bar.callback();
   const auto start = std::chrono::steady_clock::now();
-  const CompatibleMesh mesh = shapes.P.holes.empty()
-                                  ? compatible_triangulation(c.source, c.target, options, &stats)
-                                  : with_input_context(a.source + " -> " + a.target, [&] {
-                                      return compatible_triangulation_with_holes(
-                                          shapes.P, shapes.Q, options, &stats, &cuts);
-                                    });
+  const bool simple = shapes.P.size() == 1 && shapes.P[0].holes.empty();
+  const CompatibleMesh mesh = simple ? compatible_triangulation(c.source, c.target, options, &stats)
+                                     : with_input_context(a.source + " -> " + a.target, [&] {
+                                         return compatible_triangulation_of_parts(
+                                             shapes.P, shapes.Q, options, &stats, &cuts);
+                                       });
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   bar.finish();
 

@@ -16,16 +16,19 @@ namespace morphkit::tools::ct_triangulate {
 /// The two inputs as read, and the corresponding shapes to triangulate.
 struct ShapePair {
   PolygonInput source, target;  ///< as read (notes already printed)
-  Correspondence outer;         ///< of the outer loops (identity, anchors or resampled)
-  PolygonWithHoles P, Q;        ///< outer loops from `outer`, holes matched (hole_correspondence.h)
-  std::vector<std::string> hole_lines;  ///< how the holes were matched, for -v
+  Correspondence outer;         ///< of part 0's outer loops (identity, anchors or resampled)
+  /// the parts, P[k] matched to Q[k] (match_parts()), outer loops corresponded (part 0's from
+  /// `outer`), holes matched (hole_correspondence.h); one entry each for a shape of one part
+  std::vector<PolygonWithHoles> P, Q;
+  std::vector<std::string> lines;  ///< how parts and holes were matched, for -v
 };
 
 /// Reads SOURCE and TARGET, prints every note of the readers (ignored holes and parts) as a
-/// warning, validates each shape (validate_polygon(), or polygon_with_holes_problem() with
-/// holes), refuses different numbers of holes naming both counts, and matches the outer loops
-/// (identity for equal counts, else --match at --vertices; --anchors apply to the outer loops)
-/// and the holes (correspond_holes()).
+/// warning, validates each shape (read_shape()), refuses different numbers of parts, or of holes
+/// in a matched pair of parts, naming both counts, matches the parts (match_parts()), the outer
+/// loops of each pair (identity for equal counts and orientations, else --match at --vertices or
+/// the larger count; --anchors apply to a shape of one part only) and the holes
+/// (correspond_holes()).
 /// @throws InvalidInput / FormatError naming the file and the problem (exit code 3).
 ShapePair read_shape_pair(const Args& a, const Log& log);
 
