@@ -13,6 +13,7 @@
 #include "core/geometry/triangle_gradients.h"
 #include "core/geometry/triangle_min_angle.h"
 #include "core/geometry/vec2.h"
+#include "core/geometry/vertex_components.h"
 
 namespace morphkit {
 namespace {
@@ -64,7 +65,7 @@ void check_mesh(const CompatibleMesh& mesh) {
 
 /// A factorised weighted normal matrix of eq. 4.10.
 struct WeightedSystem {
-  Eigen::VectorXd coupling;  // column of L at the fixed vertex, without its row
+  Eigen::MatrixXd coupling;  // columns of L at the fixed vertices, without their rows
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
 };
 
@@ -75,14 +76,15 @@ struct ArapInterpolator::Impl {
   ArapOptions options;
   RotationAssignment assignment;
   std::vector<Gradients> gradients;
-  std::vector<Mat2> stretch;  // S_f, symmetric positive definite
-  Eigen::VectorXd weights;    // centroid weights w_i
-  int fixed = 0;              // the vertex eliminated from the system
-  std::vector<int> reduced;   // vertex -> unknown index, -1 for the fixed vertex
-  WeightedSystem system;      // factorised with unit weights
+  std::vector<Mat2> stretch;   // S_f, symmetric positive definite
+  Eigen::VectorXd weights;     // centroid weights w_i
+  std::vector<int> component;  // vertex -> connected component (part)
+  std::vector<int> fixed;      // per component the vertex eliminated from the system
+  std::vector<int> reduced;    // vertex -> unknown index, -1 - k for component k's fixed vertex
+  WeightedSystem system;       // factorised with unit weights
   mutable Eigen::Matrix<double, Eigen::Dynamic, 2> rhs, reduced_rhs;
 
-  /// Factorises sum_f w_f G_f^T G_f without the fixed vertex.
+  /// Factorises sum_f w_f G_f^T G_f without the fixed vertices.
   void factorise(const Eigen::VectorXd& w, WeightedSystem& out) const;
   /// Triangles f of V with det B_f <= ratio * det A_f(t): folded for ratio 0, squeezed to a
   /// sliver of their prescribed shape for a small ratio > 0.
@@ -94,7 +96,8 @@ struct ArapInterpolator::Impl {
 void ArapInterpolator::Impl::factorise(const Eigen::VectorXd& w, WeightedSystem& out) const {
   const int nv = static_cast<int>(mesh.source.rows());
   std::vector<Eigen::Triplet<double>> entries;
-  out.coupling = Eigen::VectorXd::Zero(nv - 1);
+  const int nc = static_cast<int>(fixed.size());
+  out.coupling = Eigen::MatrixXd::Zero(nv - nc, nc);
   for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
     const Eigen::Matrix3d local = w[f] * (gradients[f].transpose() * gradients[f]);
     for (int i = 0; i < 3; ++i) {
@@ -105,12 +108,12 @@ void ArapInterpolator::Impl::factorise(const Eigen::VectorXd& w, WeightedSystem&
         if (rj >= 0) {
           entries.emplace_back(ri, rj, local(i, j));
         } else {
-          out.coupling[ri] += local(i, j);
+          out.coupling(ri, -1 - rj) += local(i, j);
         }
       }
     }
   }
-  Eigen::SparseMatrix<double> L(nv - 1, nv - 1);
+  Eigen::SparseMatrix<double> L(nv - nc, nv - nc);
   L.setFromTriplets(entries.begin(), entries.end());
   out.solver.compute(L);
   if (out.solver.info() != Eigen::Success) {
@@ -143,9 +146,11 @@ void ArapInterpolator::Impl::solve(double t, const Eigen::VectorXd& w, const Wei
     const Eigen::Matrix<double, 2, 3> contribution = w[f] * (At * gradients[f]);
     for (int k = 0; k < 3; ++k) rhs.row(mesh.triangles(f, k)) += contribution.col(k).transpose();
   }
-  const Eigen::RowVector2d fixed_at =
-      (1.0 - t) * mesh.source.row(fixed) + t * mesh.target.row(fixed);
-  reduced_rhs.resize(nv - 1, 2);
+  const int nc = static_cast<int>(fixed.size());
+  Eigen::Matrix<double, Eigen::Dynamic, 2> fixed_at(nc, 2);
+  for (int k = 0; k < nc; ++k)
+    fixed_at.row(k) = (1.0 - t) * mesh.source.row(fixed[k]) + t * mesh.target.row(fixed[k]);
+  reduced_rhs.resize(nv - nc, 2);
   for (int i = 0; i < nv; ++i) {
     if (reduced[i] >= 0) reduced_rhs.row(reduced[i]) = rhs.row(i);
   }
@@ -153,7 +158,13 @@ void ArapInterpolator::Impl::solve(double t, const Eigen::VectorXd& w, const Wei
   const Eigen::Matrix<double, Eigen::Dynamic, 2> x = sys.solver.solve(reduced_rhs);
   if (sys.solver.info() != Eigen::Success) throw SolverError("ARAP back-substitution failed");
   out.resize(nv, 2);
-  for (int i = 0; i < nv; ++i) out.row(i) = reduced[i] >= 0 ? x.row(reduced[i]) : fixed_at;
+  for (int i = 0; i < nv; ++i) {
+    if (reduced[i] >= 0) {
+      out.row(i) = x.row(reduced[i]);
+    } else {
+      out.row(i) = fixed_at.row(-1 - reduced[i]);
+    }
+  }
 }
 
 ArapInterpolator::ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions& options)
@@ -195,10 +206,19 @@ ArapInterpolator::ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions
     return;
   }
 
-  m.fixed = options.anchor >= 0 ? options.anchor : 0;
-  m.reduced.assign(nv, -1);
+  // One fixed vertex per part (the normal matrix is singular otherwise): the anchor in its part,
+  // else the part's first vertex.
+  int nc = 1;
+  m.component = vertex_components(mesh.triangles, nv, &nc);
+  m.fixed.assign(nc, -1);
+  if (options.anchor >= 0) m.fixed[m.component[options.anchor]] = options.anchor;
+  for (int i = 0; i < nv; ++i) {
+    if (m.fixed[m.component[i]] < 0) m.fixed[m.component[i]] = i;
+  }
+  m.reduced.assign(nv, 0);  // 0: an unknown, numbered below
+  for (int k = 0; k < nc; ++k) m.reduced[m.fixed[k]] = -1 - k;
   for (int i = 0, k = 0; i < nv; ++i) {
-    if (i != m.fixed) m.reduced[i] = k++;
+    if (m.reduced[i] >= 0) m.reduced[i] = k++;
   }
   m.factorise(Eigen::VectorXd::Ones(nf), m.system);
   m.rhs.resize(nv, 2);
@@ -258,9 +278,25 @@ void ArapInterpolator::evaluate(double t, Points2& out) const {
       }
     }
   }
-  if (m.options.anchor < 0) {
-    const Eigen::RowVector2d shift = m.weights.transpose() * (straight - out);
-    out.rowwise() += shift;
+  if (m.fixed.size() == 1) {
+    if (m.options.anchor < 0) {
+      const Eigen::RowVector2d shift = m.weights.transpose() * (straight - out);
+      out.rowwise() += shift;
+    }
+    return;
+  }
+  // Several parts: each part without the anchor has its own centroid on a straight line.
+  const int nc = static_cast<int>(m.fixed.size());
+  Eigen::Matrix<double, Eigen::Dynamic, 2> shift = Eigen::MatrixXd::Zero(nc, 2);
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(nc);
+  for (Eigen::Index i = 0; i < out.rows(); ++i) {
+    shift.row(m.component[i]) += m.weights[i] * (straight.row(i) - out.row(i));
+    weight[m.component[i]] += m.weights[i];
+  }
+  const int anchored = m.options.anchor >= 0 ? m.component[m.options.anchor] : -1;
+  for (Eigen::Index i = 0; i < out.rows(); ++i) {
+    const int k = m.component[i];
+    if (k != anchored && weight[k] > 0.0) out.row(i) += shift.row(k) / weight[k];
   }
 }
 

@@ -24,6 +24,9 @@ struct ArapOptions {
   /// sum_i w_i v_i moves on a straight line, w_i = (sum of the source areas of the triangles at
   /// vertex i) / (3 * source area), the same weights at every t, so the frame is the energy
   /// minimiser translated. K >= 0: vertex K moves on a straight line from source to target.
+  /// A mesh of several parts (connected components) has one translation per part: each part's
+  /// centroid (weights normalised within the part) moves on a straight line, except that the
+  /// part holding anchor K follows K.
   int anchor = -1;
   /// Untangling (not in the thesis): when the frame at t has folded triangles (det B_f <= 0),
   /// the weights in eq. 4.10 of the triangles squeezed below untangle_ratio of their prescribed
@@ -40,16 +43,16 @@ struct ArapOptions {
 /// source to the target triangle is split by polar decomposition, A_f = R(beta_f) S_f, and
 /// A_f(t) = R(t beta_f) ((1 - t) I + t S_f); the vertices V(t) minimise
 /// sum_f || B_f(t) - A_f(t) ||_F^2 (eq. 4.10, unweighted), where B_f(t) maps the source triangle
-/// onto the triangle of V(t). The normal matrix (a #V by #V Laplacian without the fixed vertex)
-/// is factorised by SimplicialLDLT; each evaluate() is one right-hand side and back-substitution
-/// (plus the untangling rounds of ArapOptions when the frame folds).
-/// evaluate(0) and evaluate(1) return the source and target verbatim.
+/// onto the triangle of V(t). The normal matrix (a #V by #V Laplacian without one fixed vertex per
+/// part) is factorised by SimplicialLDLT; each evaluate() is one right-hand side and
+/// back-substitution (plus the untangling rounds of ArapOptions when the frame folds). evaluate(0)
+/// and evaluate(1) return the source and target verbatim.
 class ArapInterpolator {
 public:
   /// @param mesh  a compatible mesh, every triangle counter-clockwise with positive area in both.
   /// @throws InvalidInput for size mismatch, an index out of range, a triangle with non-positive
   ///   area in source or target, an anchor or start triangle out of range.
-  /// @throws SolverError if the factorisation fails (e.g. a mesh in several pieces).
+  /// @throws SolverError if the factorisation fails.
   explicit ArapInterpolator(const CompatibleMesh& mesh, const ArapOptions& options = {});
   ~ArapInterpolator();
   ArapInterpolator(ArapInterpolator&&) noexcept;

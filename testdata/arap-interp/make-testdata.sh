@@ -47,4 +47,6 @@ ct="$build/bin/ct-triangulate"
 # A ring against a square frame (one hole each, issue 22), from the silhouettes; the warnings
 # name the specks that --min-area drops.
 "$ct" testdata/silhouettes/ring.png testdata/silhouettes/frame.png -o "$here/ring_frame_png.json" 2>/dev/null
+# Two parts each (a ring and a disc to a frame and a square, issue 22).
+"$ct" testdata/silhouettes/discs.png testdata/silhouettes/blocks.png -o "$here/discs_blocks_png.json"
 # square_fan.json and bad_*.json are hand-written (bad_*: one defect each, see their names).

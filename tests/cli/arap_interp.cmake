@@ -52,6 +52,14 @@ cli_test(${ai} "holes: ring to square frame, no inverted triangle"
 cli_test(${ai} "holes: a hole vertex as --anchor"
   ARGS ${A}/ring_frame_png.json --anchor 20 --frames 11 -o @OUT@/frames.json
   CHECK1 frames @OUT@/frames.json --mesh ${A}/ring_frame_png.json --count 11 --max-inverted 0)
+# --- several parts (issue 22): each part its own translation, no frame folds
+cli_test(${ai} "parts: two parts each, no inverted triangle"
+  ARGS ${A}/discs_blocks_png.json --frames 101 -o @OUT@/frames.json --report @OUT@/report.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/discs_blocks_png.json --count 101 --max-inverted 0
+  CHECK2 report @OUT@/report.json summary.max_inverted=0)
+cli_test(${ai} "parts: a vertex of the second part as --anchor"
+  ARGS ${A}/discs_blocks_png.json --anchor 20 --frames 11 -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${A}/discs_blocks_png.json --count 11 --max-inverted 0)
 cli_test(${ai} "report keys"
   ARGS ${A}/bar_270.json --frames 3 --report @OUT@/report.json -o @OUT@/frames.json
   CHECK1 report @OUT@/report.json tool=\"arap-interp\" "method=\"arap\"" rotation.start_triangle
@@ -97,7 +105,7 @@ cli_test(${ai} "-v explains on stderr, not stdout"
 set(S ${PROJECT_SOURCE_DIR}/testdata/silhouettes)
 set(both "--source-image ${S}/human_texture.png --target-image ${S}/airplane_texture.png")
 foreach(case "bar_270.json|m.gltf|" "bar_270.json|m.glb|" "human_airplane_png.json|h.gltf|"
-    "ring_frame_png.json|holes.glb|"
+    "ring_frame_png.json|holes.glb|" "discs_blocks_png.json|parts.glb|"
     "human_airplane.json|d.glb|" "human_airplane_png.json|t.glb|${both}"
     "human_airplane_png.json|t.gltf|${both} --image-frame 128x128"
     "human_airplane_png.json|s.glb|--source-image ${S}/human_texture.png"

@@ -112,6 +112,22 @@ for f in 0 1 2; do '$<TARGET_FILE:cli-check>' png '${work}'/f_$f.png \
   set_tests_properties("${name}" PROPERTIES LABELS "cli;${mr}")
 endif()
 
+# --- two parts each (issue 22): the ring's hole and the gap between the parts stay background,
+#     both parts are drawn in every frame
+if(TARGET arap-interp)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${mr}/parts)
+  set(parts ${PROJECT_SOURCE_DIR}/testdata/arap-interp/discs_blocks_png.json)
+  set(name "cli: ${mr}: parts: both parts drawn, hole and gap background in every frame")
+  add_test(NAME "${name}"
+    COMMAND sh -c "set -e; rm -rf '${work}'; mkdir -p '${work}'; \
+'${cli_bin}/arap-interp' '${parts}' --frames 3 \
+| '${cli_bin}/morph-render' - --view 0,0,64,64 --size 64x64 -o '${work}/f_%d.png'; \
+for f in 0 1 2; do '$<TARGET_FILE:cli-check>' png '${work}'/f_$f.png \
+  --pixel 18,30=0,0,0,0 --pixel 34,8=0,0,0,0 --pixel-not 48,32=0,0,0,0 \
+  --pixel-not 8,30=0,0,0,0; done")
+  set_tests_properties("${name}" PROPERTIES LABELS "cli;${mr}")
+endif()
+
 # --- --sheet-title and --color-by part
 cli_test(${mr} "contact sheet with a title"
   ARGS ${F} --size 64x64 --sheet @OUT@/sheet.png --sheet-title "rigid interpolation"

@@ -169,3 +169,47 @@ TEST_CASE("ArapInterpolator: rejects flipped triangles, bad sizes, t outside [0,
   short_target.target.conservativeResize(mesh.target.rows() - 1, 2);
   CHECK_THROWS_AS(ArapInterpolator(short_target), morphkit::InvalidInput);
 }
+
+#include "core/geometry/count_inverted_triangles.h"
+#include "core/triangulation/compatible_triangulation_of_parts.h"
+
+namespace {
+
+// Two parts: a square that turns by 90 degrees about its centre and a square that only moves.
+CompatibleMesh two_moving_squares() {
+  Points2 a(4, 2), b(4, 2);
+  a << 0, 0, 2, 0, 2, 2, 0, 2;
+  b << 4, 0, 6, 0, 6, 2, 4, 2;
+  Points2 a_turned(4, 2), b_moved = b;
+  a_turned << 2, 0, 2, 2, 0, 2, 0, 0;  // a's corners rotated by 90 degrees about (1, 1)
+  b_moved.col(0).array() += 3.0;
+  b_moved.col(1).array() += 1.0;
+  return morphkit::compatible_triangulation_of_parts({{a, {}}, {b, {}}},
+                                                     {{a_turned, {}}, {b_moved, {}}});
+}
+
+TEST_CASE("ArapInterpolator: parts move as separate components, each with its own translation") {
+  const CompatibleMesh mesh = two_moving_squares();
+  for (const int anchor : {-1, 0}) {
+    ArapOptions options;
+    options.anchor = anchor;
+    const ArapInterpolator arap(mesh, options);
+    for (const double t : {0.25, 0.5, 0.75}) {
+      const Points2 V = arap.evaluate(t);
+      CHECK(morphkit::count_inverted_triangles(V, mesh.triangles) == 0);
+      // The moving square translates rigidly along the straight line.
+      for (int v = 4; v < 8; ++v) {
+        const Eigen::RowVector2d straight = (1 - t) * mesh.source.row(v) + t * mesh.target.row(v);
+        CHECK((V.row(v) - straight).norm() < 1e-9);
+      }
+      // The turning square keeps its size, and without an anchor its centre (1, 1).
+      const Eigen::RowVector2d centre = 0.25 * V.topRows(4).colwise().sum();
+      if (anchor < 0) CHECK((centre - Eigen::RowVector2d(1, 1)).norm() < 1e-9);
+      if (anchor == 0)
+        CHECK((V.row(0) - (1 - t) * mesh.source.row(0) - t * mesh.target.row(0)).norm() < 1e-12);
+      CHECK((V.row(0) - V.row(2)).norm() == Approx(std::sqrt(8.0)));
+    }
+  }
+}
+
+}  // namespace
