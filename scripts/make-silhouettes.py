@@ -70,10 +70,10 @@ BATCH = {
     "empty_1": lambda x, y: False,
     "empty_2": lambda x, y: False,
     # shapes with holes and two parts each (discs and blocks at twice their size), and a class
-    # whose two shapes differ in topology (a ring of one part against the two parts of discs)
+    # whose two shapes differ in topology (a frame of one part against the two parts of discs)
     "parts_1": lambda x, y: discs(x / 2, y / 2),
     "parts_2": lambda x, y: blocks(x / 2, y / 2),
-    "mixed_1": lambda x, y: ring(x / 2, y / 2),
+    "mixed_1": lambda x, y: frame(x / 2, y / 2),
     "mixed_2": lambda x, y: discs(x / 2, y / 2),
 }
 

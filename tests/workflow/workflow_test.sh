@@ -33,7 +33,8 @@ python3 - "$work/out" "$render" <<'PY'
 import csv, json, os, sys
 out, render = sys.argv[1], sys.argv[2] == "true"
 rows = {r["pair"]: r for r in csv.DictReader(open(os.path.join(out, "summary.csv")))}
-expected = {f"{c}_{a}__{c}_{b}" for c in ("human", "airplane", "empty") for a, b in ((1, 2), (2, 1))}
+expected = {f"{c}_{a}__{c}_{b}" for c in ("human", "airplane", "empty", "parts", "mixed")
+            for a, b in ((1, 2), (2, 1))}
 assert set(rows) == expected, f"pairs in summary.csv: {sorted(rows)}"
 for pair, r in rows.items():
     d = os.path.join(out, "pairs", pair)
@@ -42,6 +43,10 @@ for pair, r in rows.items():
     if pair.startswith("empty"):
         assert r["status"] == "failed" and r["failed_step"] == "triangulate", r
         assert r["error"].startswith("ct-triangulate: error:"), r["error"]
+        continue
+    if pair.startswith("mixed"):  # a frame of one part against two parts: its own status
+        assert r["status"] == "topology-mismatch" and r["failed_step"] == "triangulate", r
+        assert "has 1 part but" in r["error"] or "has 2 parts but" in r["error"], r["error"]
         continue
     assert r["status"] == "ok", (pair, r["failed_step"], r["error"])
     ev = json.load(open(os.path.join(d, "eval.json")))
@@ -56,9 +61,10 @@ for pair, r in rows.items():
     assert int(r["max_inverted"]) == interp["summary"]["max_inverted"], pair
     assert os.path.exists(os.path.join(d, "sheet.png")) == render, pair
 md = open(os.path.join(out, "summary.md")).read()
-assert "6 pairs: 4 ok, 2 failed." in md, md[:200]
+assert "10 pairs: 6 ok, 2 topology-mismatch, 2 failed." in md, md[:200]
 assert os.path.getsize(os.path.join(out, "quality.png")) > 100
-print("workflow: summary.csv agrees with the per-pair reports; 4 ok, 2 failed as expected")
+print("workflow: summary.csv agrees with the per-pair reports; 6 ok, 2 topology-mismatch, "
+      "2 failed as expected")
 PY
 # Delete one pair's outputs: only that pair (and the summary) is recomputed.
 stamp() { for f in "$work"/out/pairs/*/status.json; do echo "$f $(stat -c %Y.%N "$f")"; done; }

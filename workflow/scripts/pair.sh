@@ -3,14 +3,16 @@
 # One pair of the batch workflow: ct-triangulate, ct-refine, ct-eval, arap-interp and (optionally)
 # morph-render into OUT/, then OUT/status.json, written last, that says how far the chain got.
 # A failing tool does not fail this script: its step and its error line go into status.json and
-# the summary reports it, so one bad pair never stops the others.
+# the summary reports it, so one bad pair never stops the others. A pair that ct-triangulate
+# refuses for different topology (exit 3: part or hole counts differ) gets the status
+# "topology-mismatch" instead of "failed".
 #   pair.sh BIN SOURCE TARGET OUT VERTICES MIN_ANGLE FRAMES RENDER SHEET_FRAMES SIZE
 set -uo pipefail
 bin=$1 source=$2 target=$3 out=$4 vertices=$5 min_angle=$6 frames=$7 render=$8 sheet_frames=$9
 size=${10}
 mkdir -p "$out"
 rm -f "$out/status.json"
-failed_step="" error=""
+failed_step="" error="" failed_rc=0
 declare -A seconds
 
 step() {  # step NAME COMMAND...: runs it unless a step failed already, timing it
@@ -19,7 +21,8 @@ step() {  # step NAME COMMAND...: runs it unless a step failed already, timing i
   [[ -n $failed_step ]] && return
   local start end
   start=$(date +%s.%N)
-  if ! "$@" 2>"$out/$name.log"; then
+  "$@" 2>"$out/$name.log" || failed_rc=$?
+  if ((failed_rc != 0)); then
     failed_step=$name
     error=$(tail -n 1 "$out/$name.log")
   fi
@@ -41,14 +44,21 @@ fi
 
 times=""
 for name in "${!seconds[@]}"; do times+="\"$name\": ${seconds[$name]}, "; done
+# ct-triangulate's exit 3 naming a topology mismatch (part or hole counts) is its own status.
+mismatch=""
+if [[ $failed_step == triangulate ]] && ((failed_rc == 3)) && [[ $error == *"different topology"* ]]; then
+  mismatch=1
+fi
 STATUS_FAILED="$failed_step" STATUS_ERROR="$error" STATUS_TIMES="{${times%, }}" \
+STATUS_MISMATCH="$mismatch" \
 python3 - "$out" "$source" "$target" <<'PY'
 import json, os, sys
 out, source, target = sys.argv[1:4]
 failed = os.environ["STATUS_FAILED"]
 status = {"type": "batch_pair_status", "version": 1,
           "source": source, "target": target,
-          "status": "failed" if failed else "ok",
+          "status": ("topology-mismatch" if os.environ["STATUS_MISMATCH"] else "failed")
+                    if failed else "ok",
           "failed_step": failed or None,
           "error": os.environ["STATUS_ERROR"] or None,
           "seconds": dict(sorted(json.loads(os.environ["STATUS_TIMES"]).items()))}

@@ -99,7 +99,8 @@ def main():
     write_atomically(os.path.join(out, "summary.csv"), text.getvalue().encode())
 
     ok = [r for r in rows if r["status"] == "ok"]
-    failed = [r for r in rows if r["status"] != "ok"]
+    mismatched = [r for r in rows if r["status"] == "topology-mismatch"]
+    failed = [r for r in rows if r["status"] not in ("ok", "topology-mismatch")]
     smallest = [min(r["min_angle_source"], r["min_angle_target"]) for r in ok]
     counts = [0] * BINS
     for a in smallest:
@@ -111,7 +112,9 @@ def main():
     met = sum(1 for r in ok if r["target_met"] is True)
     lines = [
         "# Batch summary", "",
-        f"{len(rows)} pairs: {len(ok)} ok, {len(failed)} failed.", "",
+        f"{len(rows)} pairs: {len(ok)} ok, "
+        + (f"{len(mismatched)} topology-mismatch, " if mismatched else "")
+        + f"{len(failed)} failed.", "",
         "| total | value |", "|---|---|",
         f"| pairs ok | {len(ok)} / {len(rows)} |",
         f"| reached min({min_angle:g} degrees, corner limit) in both meshes | {met} / {len(ok)} |",
@@ -125,6 +128,11 @@ def main():
         f"quality.png: pairs per {BIN_DEG:g}-degree bin of the smallest angle after refinement, "
         f"0 to {BIN_DEG * BINS:g} degrees (the last bin open), dashed lines at 10, 20 and 30 degrees.", "",
     ]
+    if mismatched:
+        lines += ["## Topology mismatches (refused by ct-triangulate)", "", "| pair | error |",
+                  "|---|---|"]
+        lines += [f"| {r['pair']} | {r['error'].replace('|', '/')} |" for r in mismatched]
+        lines.append("")
     if failed:
         lines += ["## Failed pairs", "", "| pair | step | error |", "|---|---|---|"]
         lines += [f"| {r['pair']} | {r['failed_step']} | {r['error'].replace('|', '/')} |" for r in failed]
@@ -137,7 +145,8 @@ def main():
         lines.append(f"| {r['pair']} | {r['status']} | {r['vertices']} | {r['steiner_points']} | "
                      f"{angles} | {r['target_met']} | {r['seconds']} |")
     write_atomically(os.path.join(out, "summary.md"), ("\n".join(lines) + "\n").encode())
-    print(f"summary: {len(ok)} ok, {len(failed)} failed, {met} reached the angle target; "
+    print(f"summary: {len(ok)} ok, {len(mismatched)} topology-mismatch, {len(failed)} failed, "
+          f"{met} reached the angle target; "
           f"{os.path.join(out, 'summary.md')}")
 
 
