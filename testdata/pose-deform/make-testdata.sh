@@ -2,7 +2,8 @@
 # Regenerates testdata/pose-deform/ (run from the repository root after building:
 # testdata/pose-deform/make-testdata.sh [BUILD_DIR]): a calibration silhouette and skeleton from
 # posture-sim, its compatible mesh with the bundled airplane, the "reach" mocap (the right hand
-# in front of the belly at frame 60), and bad skeletons for the error tests.
+# in front of the belly at frame 60), a calibration mesh with a hole, and bad skeletons for the
+# error tests.
 set -eu
 b=${1:-build}/bin
 here=testdata/pose-deform
@@ -11,6 +12,18 @@ here=testdata/pose-deform
 # --match arclength: the correspondence this mesh was made with (before features became the default).
 "$b/ct-triangulate" "$here/calibration.png" testdata/silhouettes/airplane.png --vertices 96 \
   --match arclength | "$b/ct-refine" - --max-edge 8 -o "$here/mesh.json"
+# A calibration shape with a hole (a black window in the torso: pose-deform on a mesh with a
+# hole), its mesh against itself; needs python3-pil.
+/usr/bin/python3 - "$here" <<'PY'
+import sys
+from PIL import Image, ImageDraw
+here = sys.argv[1]
+im = Image.open(f"{here}/calibration.png").convert("L")
+ImageDraw.Draw(im).rectangle((120, 68, 136, 88), fill=0)
+im.save(f"{here}/calibration_hole.png")
+PY
+"$b/ct-triangulate" "$here/calibration_hole.png" "$here/calibration_hole.png" --vertices 96 |
+  "$b/ct-refine" - --max-edge 8 -o "$here/mesh_hole.json"
 tmp=$(mktemp)
 trap 'rm -f "$tmp"' EXIT
 "$b/posture-sim" --motion reach --seconds 2.1 --seed 3 -k "$tmp" -m "$here/reach.csv"

@@ -17,6 +17,11 @@ cli_test(${pd} "hand in front of the torso at frame 60"
   CHECK1 mesh @OUT@/posed.json
   CHECK2 report @OUT@/report.json tool=\"pose-deform\" inverted=0 camera.scale
          camera.rms_residual overlaps.torso.forearm_right=true)
+cli_test(${pd} "a calibration mesh with a hole: deformed, the hole kept (issue 22)"
+  ARGS ${P}/mesh_hole.json --skeleton ${P}/calibration.json --posture ${P}/reach.csv --frame 60
+       -o @OUT@/posed.json --report @OUT@/report.json
+  CHECK1 mesh @OUT@/posed.json --holes 1
+  CHECK2 report @OUT@/report.json inverted=0)
 cli_test(${pd} "the calibration posture itself is the identity"
   ARGS ${P}/mesh.json --skeleton ${P}/calibration.json --posture @DATA@/pose-deform/reach.csv
        --frame 0 --report @OUT@/report.json -o @OUT@/posed.json

@@ -9,7 +9,6 @@ add_library(morphkit_tools_common STATIC
   parse_size.cpp
   progress_bar.cpp
   require_one_dash.cpp
-  refuse_holes.cpp
   require_valid_mesh.cpp
   run_tool.cpp
   verbosity_flag.cpp

@@ -17,7 +17,6 @@
 #include "formats/write_file_atomically.h"
 #include "tools/common/input_context.h"
 #include "tools/common/log.h"
-#include "tools/common/refuse_holes.h"
 #include "tools/common/require_valid_mesh.h"
 #include "tools/common/run_tool.h"
 #include "tools/pose-deform/args.h"
@@ -70,7 +69,6 @@ int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
   CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance);
-  refuse_holes(mesh, input_name(a.mesh), kTool);
   if (!mesh.layers.empty()) {
     throw FormatError(input_name(a.mesh), "the mesh is already posed (it has layers)");
   }
