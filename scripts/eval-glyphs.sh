@@ -9,9 +9,9 @@
 #   -k  keep the work folder   -w  work folder (default: a new temporary one; implies -k)
 # Report part (fixed before any tuning): one row per pair, then the share of pairs with a valid
 # mesh after ct-triangulate and after ct-refine, and the share whose refined meshes both reach
-# min(20 degrees, that mesh's corner limit) (ct-eval's min_angle and corner_limit). Pairs whose
-# glyphs have several parts (i, j, %) are skipped and counted as such (several parts: issue 22,
-# later); a topology refusal (exit 3, different hole counts) is its own status.
+# min(20 degrees, that mesh's corner limit) (ct-eval's min_angle and corner_limit). Glyphs of
+# several parts (i, j, %) run like the others (each part with its matched part); a topology
+# refusal (exit 3, different part or hole counts) is its own status.
 # Exits 1 if an accepted pair fails (a tool error, or an invalid mesh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -84,7 +84,7 @@ run() {
   if grep -q "several parts are not supported" "$d/tri.err"; then
     printf '%s\tskipped: several parts\n' "$name" >>"$work/rows.tsv"; return 0
   fi
-  if ((rc == 3)) && grep -q "hole" "$d/tri.err"; then
+  if ((rc == 3)) && grep -q "different topology" "$d/tri.err"; then
     printf '%s\trefused: %s\n' "$name" "$(head -1 "$d/tri.err" | sed 's/.*error: //')" >>"$work/rows.tsv"
     return 0
   fi
@@ -118,23 +118,23 @@ run "ring-frame" "$root/testdata/silhouettes/ring.png" "$root/testdata/silhouett
 python3 - "$work/rows.tsv" <<'PY'
 import json, os, sys
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
-print("| pair | holes | status | vertices | Steiner after refine | min angle source / target "
-      "(corner limit) | reached |")
-print("|---|---|---|---|---|---|---|")
+print("| pair | parts | holes | status | vertices | Steiner after refine | min angle source / "
+      "target (corner limit) | reached |")
+print("|---|---|---|---|---|---|---|---|")
 n = ok = reached = skipped = refused = 0
 for r in rows:
     name, status = r[0], r[1]
     if status.startswith("skipped"):
         skipped += 1
-        print(f"| {name} | | {status} | | | | |")
+        print(f"| {name} | | | {status} | | | | |")
         continue
     n += 1
     if status.startswith("refused"):
         refused += 1
-        print(f"| {name} | | {status} | | | | |")
+        print(f"| {name} | | | {status} | | | | |")
         continue
     if status != "ok":
-        print(f"| {name} | | {status}: {r[2] if len(r) > 2 else ''} | | | | |")
+        print(f"| {name} | | | {status}: {r[2] if len(r) > 2 else ''} | | | | |")
         continue
     ok += 1
     d = r[2]
@@ -143,7 +143,7 @@ for r in rows:
     goal = [min(20.0, e[s]["corner_limit"]) for s in ("source", "target")]
     hit = all(e[s]["min_angle"] >= g - 1e-9 for s, g in zip(("source", "target"), goal))
     reached += hit
-    print(f"| {name} | {tri.get('holes', 0)} | ok | {e['vertices']} | {e['steiner_points']} | "
+    print(f"| {name} | {tri.get('parts', 1)} | {tri.get('holes', 0)} | ok | {e['vertices']} | {e['steiner_points']} | "
           f"{e['source']['min_angle']:.2f} ({e['source']['corner_limit']:.1f}) / "
           f"{e['target']['min_angle']:.2f} ({e['target']['corner_limit']:.1f}) | "
           f"{'yes' if hit else 'no'} |")
