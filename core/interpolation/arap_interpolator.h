@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "core/interpolation/arap_frame_solver.h"
 #include "core/interpolation/rotation_assignment.h"
 #include "core/triangulation/compatible_mesh.h"
 
@@ -68,6 +69,9 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// The untangling fields of `options` for ArapFrameSolver.
+UntangleOptions untangle_options(const ArapOptions& options);
 
 /// One-off ArapInterpolator(mesh, options).evaluate(t).
 Points2 arap_interpolate(const CompatibleMesh& mesh, double t, const ArapOptions& options = {});
