@@ -28,6 +28,12 @@ void check_writable(const MorphFrames& m) {
   } catch (const InvalidInput& e) {
     fail(e.what());
   }
+  for (std::size_t i = 0; i < m.keyframes.size(); ++i) {
+    const MorphFrame& k = m.keyframes[i];
+    const std::string at = "keyframe " + std::to_string(i) + ": ";
+    if (!(k.t >= 0 && k.t <= 1)) fail(at + "t outside [0, 1]");
+    if (k.vertices.rows() != nv || !k.vertices.allFinite()) fail(at + "bad vertices");
+  }
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     const MorphFrame& f = m.frames[i];
     const std::string at = "frame " + std::to_string(i) + ": ";
@@ -93,7 +99,18 @@ void write_morph_frames_json(std::ostream& out, const MorphFrames& m) {
   write_points(out, m.source, "      ");
   out << "\n  },\n  \"target\": {\n    \"vertices\": ";
   write_points(out, m.target, "      ");
-  out << "\n  },\n  \"frames\": [";
+  out << "\n  },\n";
+  if (!m.keyframes.empty()) {
+    out << "  \"keyframes\": [";
+    for (std::size_t i = 0; i < m.keyframes.size(); ++i) {
+      out << (i ? ",\n" : "\n") << "    {\n      \"t\": " << format_number(m.keyframes[i].t)
+          << ",\n      \"vertices\": ";
+      write_points(out, m.keyframes[i].vertices, "        ");
+      out << "\n    }";
+    }
+    out << "\n  ],\n";
+  }
+  out << "  \"frames\": [";
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     const MorphFrame& f = m.frames[i];
     out << (i ? ",\n" : "\n") << "    {\n      \"t\": " << format_number(f.t)
@@ -133,6 +150,20 @@ MorphFrames read_morph_frames_json(std::istream& in, const std::string& name) {
     }
   }
   m.layers = read_triangle_layers(check, root, static_cast<long>(nf));
+  if (const Json* keyframes = check.optional_member(root, "keyframes")) {
+    check.array(*keyframes, "keyframes");
+    for (std::size_t i = 0; i < keyframes->size(); ++i) {
+      const std::string at = JsonChecker::index("keyframes", i);
+      const Json& keyframe = check.object((*keyframes)[i], at);
+      MorphFrame k;
+      const std::string t_at = JsonChecker::field(at, "t");
+      k.t = check.number(check.member(keyframe, at, "t"), t_at);
+      if (!(k.t >= 0 && k.t <= 1))
+        check.fail(t_at, "t = " + format_number(k.t) + " outside [0, 1]");
+      k.vertices = read_vertices(check, keyframe, at, nv);
+      m.keyframes.push_back(std::move(k));
+    }
+  }
   const Json& frames = check.array(check.member(root, "", "frames"), "frames");
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const std::string at = JsonChecker::index("frames", i);

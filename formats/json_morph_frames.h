@@ -29,6 +29,9 @@ struct MorphFrames {
   Points2 target;                  ///< #V by 2
   std::vector<MorphFrame> frames;  ///< in output order (not necessarily sorted by t)
   TriangleLayers layers;           ///< optional per-triangle depth (larger in front) and parts
+  /// A morph through more than two shapes (arap-interp on a keyframe mesh, or --loop): each
+  /// keyframe's time and shape (no rotations), in time order. Empty for two shapes (not written).
+  std::vector<MorphFrame> keyframes;
 };
 
 /// Writes the morph-frames JSON: keys in the documented order, numbers in shortest round-trip

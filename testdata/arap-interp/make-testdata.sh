@@ -47,4 +47,10 @@ ct="$build/bin/ct-triangulate"
 # A ring against a square frame (one hole each, issue 22), from the silhouettes; the warnings
 # name the specks that --min-area drops.
 "$ct" testdata/silhouettes/ring.png testdata/silhouettes/frame.png -o "$here/ring_frame_png.json" 2>/dev/null
+# A keyframe sequence of three polygons (issue 23), and the frames of the two-shape pair as
+# arap-interp wrote them before keyframes (the bytes K = 2 must keep).
+"$ct" testdata/polygons/comb.json testdata/polygons/star.json testdata/polygons/hexagon.json \
+  -o "$here/keyframes_polygons.json"
+"$build/bin/arap-interp" "$here/human_airplane_png.json" --frames 5 \
+  -o "$here/human_airplane_png.frames.json"
 # square_fan.json and bad_*.json are hand-written (bad_*: one defect each, see their names).

@@ -183,3 +183,37 @@ cli_test(${ai} "unwritable --picture leaves no frames" RC 4 OUT_EMPTY
   STDERR_REGEX "/nonexistent-dir/p\\.png")
 cli_test(${ai} "unwritable -o" RC 4
   ARGS ${A}/square_fan.json -o /nonexistent-dir/f.json STDERR_REGEX "/nonexistent-dir/f\\.json")
+
+# --- keyframe sequences (issue 23): K >= 3 shapes, --loop, --keyframe-times, --interpolation
+set(K @DATA@/ct-triangulate/keyframes_3.json)
+set(KL ${A}/keyframes_polygons.json)
+foreach(mode smooth piecewise)
+  cli_test(${ai} "keyframes: three shapes, ${mode}, every keyframe exact, no fold"
+    ARGS ${K} --interpolation ${mode} --frames 21 -o @OUT@/frames.json
+    CHECK1 frames @OUT@/frames.json --mesh ${K} --count 21 --max-inverted 0 --rotations)
+  cli_test(${ai} "keyframes: polygons looped, ${mode}, no fold"
+    ARGS ${KL} --loop --interpolation ${mode} --frames 61 -o @OUT@/frames.json
+    CHECK1 frames @OUT@/frames.json --mesh ${KL} --count 61 --max-inverted 0 --rotations)
+  # Uneven times: keyframes still exact (the smooth mode's spline overshoots here and folds 5
+  # triangles in some frames: not asserted).
+  cli_test(${ai} "keyframes: polygons looped, ${mode}, uneven times, keyframes exact"
+    ARGS ${KL} --loop --interpolation ${mode} --keyframe-times 0,0.2,0.6,1 --frames 51
+         -o @OUT@/frames.json --report @OUT@/report.json
+    CHECK1 frames @OUT@/frames.json --mesh ${KL} --count 51 --rotations
+    CHECK2 report @OUT@/report.json frames.0010.t=0.2)
+endforeach()
+cli_test(${ai} "keyframes: one --turn per segment"
+  ARGS ${KL} --turn 0,360 --frames 11 -o @OUT@/frames.json
+  CHECK1 frames @OUT@/frames.json --mesh ${KL} --count 11)
+cli_test(${ai} "keyframes: two shapes, --keyframe-times 0,1 and piecewise change no byte"
+  ARGS ${A}/human_airplane_png.json --frames 5 --keyframe-times 0,1 --interpolation piecewise
+       -o @OUT@/frames.json
+  CHECK1 same @OUT@/frames.json @DATA@/arap-interp/human_airplane_png.frames.json)
+cli_test(${ai} "usage: keyframe times not increasing" RC 2 OUT_EMPTY
+  ARGS ${K} --keyframe-times 0,0.6,0.5 -o @OUT@/frames.json
+  STDERR_REGEX "--keyframe-times: times must be strictly increasing")
+cli_test(${ai} "usage: keyframe times not matching the count" RC 2 OUT_EMPTY
+  ARGS ${K} --loop --keyframe-times 0,0.5,1 -o @OUT@/frames.json
+  STDERR_REGEX "--keyframe-times: 3 times for 4 keyframes")
+cli_test(${ai} "usage: --turn not matching the segments" RC 2 OUT_EMPTY
+  ARGS ${K} --turn 0,90,180 -o @OUT@/frames.json STDERR_REGEX "--turn: 3 turns for 2 segments")

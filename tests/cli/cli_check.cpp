@@ -11,6 +11,7 @@
 //   cli-check obj FILE --mesh MESH.json [--side source|target] [--flip-y] [--uv-frame WxH]
 //                                            [--uv-side source|target] [--mtllib NAME]
 //   cli-check frames FILE --mesh MESH.json [--count N] [--max-inverted K] [--rotations]
+//                                            (MESH of any version; keyframes exact)
 //   cli-check png FILE [--min-width W] [--min-height H]   (size read from the IHDR chunk)
 //                      [--pixel X,Y=C,...]... [--pixel-not X,Y=C,...]...   (pixel (X, Y) from the
 //                                            top left has / has not exactly these channel values)
@@ -256,12 +257,30 @@ void check_pixels(const std::string& file, const std::vector<std::string>& pixel
 // `max_inverted` inverted triangles in any frame (-1: not checked).
 void check_frames(const std::string& file, const std::string& mesh_file, int count,
                   int max_inverted, bool rotations) {
-  const morphkit::CompatibleMesh mesh = read_valid_mesh(mesh_file);
+  std::ifstream mesh_in(mesh_file);
+  expect(bool(mesh_in), mesh_file + ": cannot open");
+  morphkit::KeyframeMesh mesh = morphkit::read_keyframe_mesh_json(mesh_in, mesh_file);
+  if (mesh.shapes.size() == 2) {
+    mesh = morphkit::KeyframeMesh::from_pair(read_valid_mesh(mesh_file));  // posed sources too
+  } else {
+    const morphkit::MeshValidity validity = morphkit::check_keyframe_mesh(mesh);
+    expect(validity.ok, mesh_file + ": invalid mesh: " + validity.problem);
+  }
   std::ifstream in(file);
   expect(bool(in), file + ": cannot open");
   const morphkit::MorphFrames m = morphkit::read_morph_frames_json(in, file);
   expect(m.triangles == mesh.triangles, file + ": triangles differ from " + mesh_file);
-  expect(m.source == mesh.source && m.target == mesh.target,
+  const std::size_t k = mesh.shapes.size();
+  // Keyframe j shows shape j mod K (the loop's last is shape 0), in increasing time.
+  expect(k == 2 || !m.keyframes.empty(), file + ": no keyframes for " + std::to_string(k));
+  for (std::size_t j = 0; j < m.keyframes.size(); ++j) {
+    expect(m.keyframes[j].vertices == mesh.shapes[j % k],
+           file + ": keyframe " + std::to_string(j) + " is not shape " + std::to_string(j % k));
+    expect(j == 0 || m.keyframes[j].t > m.keyframes[j - 1].t, file + ": keyframe times");
+  }
+  const morphkit::Points2& target =
+      m.keyframes.empty() ? mesh.shapes[1] : m.keyframes.back().vertices;
+  expect(m.source == mesh.shapes[0] && m.target == target,
          file + ": source or target differs from " + mesh_file);
   expect(
       count < 0 || static_cast<int>(m.frames.size()) == count,
@@ -269,10 +288,14 @@ void check_frames(const std::string& file, const std::string& mesh_file, int cou
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     const morphkit::MorphFrame& f = m.frames[i];
     const std::string at = file + ": frame " + std::to_string(i) + ": ";
-    if (f.t == 0.0) expect(f.vertices == mesh.source, at + "t = 0 but not the source");
-    if (f.t == 1.0) expect(f.vertices == mesh.target, at + "t = 1 but not the target");
+    if (f.t == 0.0) expect(f.vertices == m.source, at + "t = 0 but not the source");
+    if (f.t == 1.0) expect(f.vertices == m.target, at + "t = 1 but not the target");
+    for (const morphkit::MorphFrame& key : m.keyframes) {
+      if (f.t == key.t)
+        expect(f.vertices == key.vertices, at + "at a keyframe time, not its shape");
+    }
     expect(!rotations || f.rotations.size() == mesh.triangles.rows(), at + "no rotations");
-    const int inverted = morphkit::frame_quality(mesh.source, f.vertices, mesh.triangles).inverted;
+    const int inverted = morphkit::frame_quality(m.source, f.vertices, mesh.triangles).inverted;
     expect(max_inverted < 0 || inverted <= max_inverted,
            at + std::to_string(inverted) + " inverted triangles");
   }

@@ -255,6 +255,3 @@ cli_test(ct-refine "keyframes: refused, not supported yet" RC 3 OUT_EMPTY
 cli_test(ct-eval "keyframes: refused, not supported yet" RC 3 OUT_EMPTY
   ARGS ${B}/keyframes_3.json -o @OUT@/eval.json
   STDERR_REGEX "keyframe sequences are not supported by ct-eval yet")
-cli_test(arap-interp "keyframes: refused, not supported yet" RC 3 OUT_EMPTY
-  ARGS ${B}/keyframes_3.json -o @OUT@/frames.json
-  STDERR_REGEX "keyframe sequences are not supported by arap-interp yet")

@@ -31,7 +31,7 @@ MorphFrames human_airplane() {
   std::ifstream in(path);
   const CompatibleMesh mesh = read_compatible_mesh_json(in, path);
   const ArapInterpolator arap(mesh);
-  MorphFrames m{mesh.triangles, mesh.source, mesh.target, {}, {}};
+  MorphFrames m{mesh.triangles, mesh.source, mesh.target, {}, {}, {}};
   for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0}) m.frames.push_back({t, arap.evaluate(t), {}});
   return m;
 }

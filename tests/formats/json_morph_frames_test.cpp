@@ -102,3 +102,23 @@ TEST_CASE("json_morph_frames: the writer refuses what the reader would refuse") 
   m.frames[0].rotations.resize(2);
   CHECK_THROWS_AS(write_morph_frames_json(out, m), InvalidInput);
 }
+
+TEST_CASE("json_morph_frames: keyframes round trip, absent without them, checked on reading") {
+  MorphFrames m = random_morph(3, false);
+  const std::string plain = written(m);
+  CHECK(plain.find("keyframes") == std::string::npos);
+  m.keyframes = {{0.0, m.source, {}}, {0.5, m.frames.front().vertices, {}}, {1.0, m.target, {}}};
+  const std::string text = written(m);
+  const MorphFrames back = reread(text);
+  REQUIRE(back.keyframes.size() == 3);
+  for (std::size_t j = 0; j < 3; ++j) {
+    CHECK(back.keyframes[j].t == m.keyframes[j].t);
+    CHECK(back.keyframes[j].vertices == m.keyframes[j].vertices);
+  }
+  CHECK(written(back) == text);
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["keyframes"][1]["t"] = 1.5;
+  CHECK_THROWS_WITH(reread(j.dump()), Catch::Contains("keyframes[1].t"));
+  m.keyframes[1].t = -1;
+  CHECK_THROWS_AS(written(m), InvalidInput);
+}

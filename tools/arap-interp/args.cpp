@@ -73,6 +73,26 @@ std::vector<double> frame_times(const Args& a) {
   return times;
 }
 
+KeyframeOptions keyframe_options(const Args& a, int shapes) {
+  KeyframeOptions o{a.arap, a.interpolation, a.loop, a.keyframe_times, {}};
+  const int segments = a.loop ? shapes : shapes - 1;
+  const auto count = [](std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  if (!a.keyframe_times.empty() && static_cast<int>(a.keyframe_times.size()) != segments + 1) {
+    throw CLI::ValidationError("--keyframe-times", count(a.keyframe_times.size(), "time") +
+                                                       " for " + count(segments + 1, "keyframe"));
+  }
+  if (a.turn.size() > 1) {
+    if (static_cast<int>(a.turn.size()) != segments) {
+      throw CLI::ValidationError(
+          "--turn", count(a.turn.size(), "turn") + " for " + count(segments, "segment"));
+    }
+    o.turns_deg = a.turn;
+  }
+  return o;
+}
+
 void add_args(CLI::App& app, Args& a) {
   app.add_option("MESH", a.mesh, "Compatible-mesh JSON (- is stdin)")
       ->type_name("FILE")
@@ -105,8 +125,26 @@ void add_args(CLI::App& app, Args& a) {
       ->type_name("K")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--turn", a.turn,
-                 "Whole-shape turn in degrees; picks the winding (default: the shorter way)")
-      ->type_name("DEG");
+                 "Whole-shape turn in degrees; picks the winding (default: the shorter way); "
+                 "one per segment for a keyframe sequence, or one for all")
+      ->type_name("DEG[,DEG...]")
+      ->delimiter(',');
+  app.add_option("--keyframe-times", a.keyframe_times,
+                 "Keyframe times, strictly increasing in [0, 1], one per shape (one more with "
+                 "--loop; default evenly spaced)")
+      ->type_name("T,...")
+      ->delimiter(',')
+      ->check(CLI::Validator(check_time, ""));
+  app.add_flag("--loop", a.loop, "Close the sequence: back to the first shape at t = 1");
+  app.add_option("--interpolation", a.interpolation,
+                 "Through keyframes: smooth (C1 splines of angles and stretches) or piecewise "
+                 "(each segment on its own)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, KeyframeInterpolation>{
+                                              {"smooth", KeyframeInterpolation::smooth},
+                                              {"piecewise", KeyframeInterpolation::piecewise}})
+                      .description(""))
+      ->type_name("smooth|piecewise")
+      ->default_str("smooth");
   app.add_option("--thin-angle", a.arap.rotation.thin_angle_deg,
                  "bfs: triangles with a smaller angle (degrees) do not propagate their rotation")
       ->type_name("DEG")
@@ -149,7 +187,12 @@ void add_args(CLI::App& app, Args& a) {
   app.add_flag("--no-rotations", a.no_rotations, "Omit the per-frame rotations from the JSON");
   add_verbosity_flag(app, a.verbosity);
   app.callback([&a, &app] {
-    if (app.count("--turn")) a.arap.rotation.turn_deg = a.turn;
+    if (a.turn.size() == 1) a.arap.rotation.turn_deg = a.turn[0];
+    for (std::size_t j = 1; j < a.keyframe_times.size(); ++j) {
+      if (!(a.keyframe_times[j] > a.keyframe_times[j - 1])) {
+        throw CLI::ValidationError("--keyframe-times", "times must be strictly increasing");
+      }
+    }
     a.arap.anchor = a.anchor == "centroid" ? -1 : std::stoi(a.anchor);
     if ((!a.source_image.empty() || !a.target_image.empty()) && a.gltf.empty() &&
         a.obj_dir.empty()) {

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/interpolation/arap_interpolator.h"
+#include "core/interpolation/keyframe_interpolator.h"
 
 namespace morphkit::tools::arap_interp {
 
@@ -22,7 +22,10 @@ struct Args {
   int frames = 11;            ///< --frames: N frames at t = i / (N - 1)
   std::vector<double> times;  ///< --times: explicit times in [0, 1] (replaces --frames)
   ArapOptions arap;           ///< --method, --rotation, --start-triangle, --turn, --thin-angle
-  double turn = 0;            ///< --turn: copied into arap.rotation.turn_deg when given
+  std::vector<double> turn;   ///< --turn: one (arap.rotation.turn_deg) or one per segment
+  std::vector<double> keyframe_times;  ///< --keyframe-times: one per keyframe; empty = evenly
+  bool loop = false;                   ///< --loop: back to the first shape at t = 1
+  KeyframeInterpolation interpolation = KeyframeInterpolation::smooth;  ///< --interpolation
   std::string anchor = "centroid";  ///< --anchor: "centroid" or a vertex index
   Ease ease = Ease::linear;         ///< --ease: smoothstep maps t to 3 t^2 - 2 t^3
   std::string obj_dir;              ///< --obj-sequence: DIR/frame_0000.obj ...; "" writes none
@@ -44,6 +47,11 @@ std::string rotation_method_name(RotationMethod method);
 /// The frame times: --times as given, or --frames N evenly spaced, i / (N - 1); each eased by
 /// --ease smoothstep. All in [0, 1] (add_args() refuses other times).
 std::vector<double> frame_times(const Args& a);
+
+/// The KeyframeInterpolator options of `a` for a mesh of `shapes` shapes.
+/// @throws CLI::ValidationError (exit code 2) when --keyframe-times or --turn has a count other
+///   than the mesh's keyframes (shapes, one more with --loop) or segments.
+KeyframeOptions keyframe_options(const Args& a, int shapes);
 
 /// Adds the options of the command line to `app`, bound to the fields of `a`; the final
 /// callback checks the combinations and throws CLI::ValidationError (exit code 2).

@@ -4,10 +4,10 @@
 #include <sstream>
 #include <string>
 
-#include "core/interpolation/arap_interpolator.h"
+#include "core/interpolation/keyframe_interpolator.h"
 #include "formats/input_name.h"
 #include "formats/json_morph_frames.h"
-#include "formats/read_compatible_mesh_file.h"
+#include "formats/read_keyframe_mesh_file.h"
 #include "formats/report.h"
 #include "formats/rotation_picture.h"
 #include "formats/write_file_atomically.h"
@@ -24,15 +24,24 @@ namespace {
 int run(const Args& a) {
   const Log log(kTool, a.verbosity);
   MeshProvenance provenance;
-  const CompatibleMesh mesh = read_compatible_mesh_file(a.mesh, &provenance, kTool);
+  TriangleLayers layers;
+  const KeyframeMesh mesh = read_keyframe_mesh_file(a.mesh, &provenance, &layers);
+  const KeyframeOptions options = keyframe_options(a, static_cast<int>(mesh.shapes.size()));
   const std::vector<double> times = frame_times(a);
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  const ArapInterpolator arap =
-      with_input_context(input_name(a.mesh), [&] { return ArapInterpolator(mesh, a.arap); });
+  const KeyframeInterpolator arap =
+      with_input_context(input_name(a.mesh), [&] { return KeyframeInterpolator(mesh, options); });
   const auto factorised = Clock::now();
-  MorphFrames morph{mesh.triangles, mesh.source, mesh.target, {}, mesh.layers};
+  const int last = arap.keyframe_shape(static_cast<int>(arap.times().size()) - 1);
+  MorphFrames morph{mesh.triangles, mesh.shapes[0], mesh.shapes[last], {}, layers, {}};
+  if (mesh.shapes.size() > 2 || a.loop) {
+    for (std::size_t j = 0; j < arap.times().size(); ++j) {
+      morph.keyframes.push_back(
+          {arap.times()[j], mesh.shapes[arap.keyframe_shape(static_cast<int>(j))], {}});
+    }
+  }
   for (double t : times) {
     MorphFrame frame{t, arap.evaluate(t), {}};
     if (!a.no_rotations && a.arap.method == InterpolationMethod::arap)
@@ -41,7 +50,7 @@ int run(const Args& a) {
   }
   const std::chrono::duration<double> factorise = factorised - start,
                                       frames = Clock::now() - factorised;
-  const RotationAssignment& r = arap.rotation_assignment();
+  const RotationAssignment r = arap.rotation_assignments().front();
   log.info("rotations: total " + std::to_string(r.total_rotation) + " rad, largest jump " +
            std::to_string(r.largest_jump) + " rad, " + std::to_string(r.changed) +
            " triangles changed, start triangle " + std::to_string(r.start_triangle));
