@@ -77,7 +77,8 @@ std::vector<int> ArapFrameSolver::Impl::squeezed(const Eigen::VectorXd& map_dets
   std::vector<int> out;
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const int a = F(f, 0), b = F(f, 1), c = F(f, 2);
-    const double det_b = edge_matrix(V, a, b, c).determinant() / edge_matrix(rest, a, b, c).determinant();
+    const double det_b =
+        edge_matrix(V, a, b, c).determinant() / edge_matrix(rest, a, b, c).determinant();
     if (!(det_b > ratio * map_dets[f])) out.push_back(static_cast<int>(f));
   }
   return out;

@@ -2,9 +2,9 @@
 #include "core/interpolation/keyframe_interpolator.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Eigenvalues>
 #include <string>
 
 #include "core/errors.h"
@@ -90,9 +90,8 @@ void KeyframeInterpolator::Impl::build_spline() {
     return;
   }
   const int anchor = options.arap.anchor;
-  solver = std::make_unique<ArapFrameSolver>(mesh.shapes[0], mesh.triangles,
-                                             anchor >= 0 ? anchor : 0,
-                                             untangle_options(options.arap));
+  solver = std::make_unique<ArapFrameSolver>(
+      mesh.shapes[0], mesh.triangles, anchor >= 0 ? anchor : 0, untangle_options(options.arap));
   // Channels: theta and (log S)_00, _01, _11 per triangle, then the anchor's x and y.
   Eigen::MatrixXd channels(4 * nf + 2, count);
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(nf);
@@ -106,10 +105,11 @@ void KeyframeInterpolator::Impl::build_spline() {
         const double turns = std::round((theta[f] + beta[f] - phi) / (2 * kPi));
         theta[f] = phi + 2 * kPi * turns;
         // log S: a spline of S itself can overshoot out of the positive definite matrices.
-        const Mat2 L = shape(j) == 0 ? Mat2::Zero()
-                                     : symmetric_function(m.stretches[f], [](double x) {
-                                         return std::log(x);
-                                       });
+        const Mat2 L =
+            shape(j) == 0 ? Mat2::Zero() : symmetric_function(m.stretches[f], [](double x) {
+              // S is positive definite; rounding never gives log(0).
+              return std::log(std::max(x, 1e-300));
+            });
         channels.block<4, 1>(4 * f, j) << theta[f], L(0, 0), L(0, 1), L(1, 1);
       }
     } else {

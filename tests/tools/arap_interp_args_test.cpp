@@ -124,3 +124,25 @@ TEST_CASE("arap-interp args: textures and frames of the mesh files") {
   CHECK(usage({kMesh, "--source-image", texture}, "needs --gltf or --obj-sequence") == "");
   CHECK(usage({kMesh, "--gltf", "m.glb", "--image-frame", "64"}, "--image-frame") == "");
 }
+
+TEST_CASE("arap-interp args: keyframe options, their defaults and their counts") {
+  using morphkit::KeyframeInterpolation;
+  using morphkit::tools::arap_interp::keyframe_options;
+  const Args plain = parse({kMesh});
+  const morphkit::KeyframeOptions library;
+  CHECK(plain.interpolation == library.interpolation);
+  CHECK(plain.loop == library.loop);
+  CHECK(keyframe_options(plain, 3).times.empty());
+  const Args a = parse({kMesh, "--keyframe-times", "0,0.25,0.5,1", "--loop", "--interpolation",
+                        "piecewise", "--turn", "0,90,180"});
+  CHECK(a.interpolation == KeyframeInterpolation::piecewise);
+  const morphkit::KeyframeOptions o = keyframe_options(a, 3);
+  CHECK(o.loop);
+  CHECK(o.times == std::vector<double>{0, 0.25, 0.5, 1});
+  CHECK(o.turns_deg == std::vector<double>{0, 90, 180});
+  CHECK_FALSE(o.arap.rotation.turn_deg.has_value());
+  CHECK_THROWS_AS(keyframe_options(a, 4), CLI::ValidationError);  // 4 times for 5 keyframes
+  CHECK(usage({kMesh, "--keyframe-times", "0,0.5,0.5"}, "strictly increasing") == "");
+  CHECK(usage({kMesh, "--keyframe-times", "0,2"}, "not a time in [0, 1]") == "");
+  CHECK(usage({kMesh, "--interpolation", "cubic"}, "--interpolation") == "");
+}

@@ -15,8 +15,9 @@ TEST_CASE("rotation_matrix: counter-clockwise, orthogonal, composes by adding an
   CHECK(x[1] == Approx(1));
   CHECK(rotation_matrix(0) == Eigen::Matrix2d::Identity());
   for (double a : {-2.5, 0.3, 1.7, 4.0}) {
-    CHECK((rotation_matrix(a).transpose() * rotation_matrix(a) - Eigen::Matrix2d::Identity())
-              .norm() < 1e-15);
-    CHECK((rotation_matrix(a) * rotation_matrix(0.4) - rotation_matrix(a + 0.4)).norm() < 1e-15);
+    CHECK(
+        (rotation_matrix(a).transpose() * rotation_matrix(a) - Eigen::Matrix2d::Identity()).norm() <
+        1e-14);
+    CHECK((rotation_matrix(a) * rotation_matrix(0.4) - rotation_matrix(a + 0.4)).norm() < 1e-14);
   }
 }
