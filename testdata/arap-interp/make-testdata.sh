@@ -49,4 +49,10 @@ ct="$build/bin/ct-triangulate"
 "$ct" testdata/silhouettes/ring.png testdata/silhouettes/frame.png -o "$here/ring_frame_png.json" 2>/dev/null
 # Two parts each (a ring and a disc to a frame and a square, issue 22).
 "$ct" testdata/silhouettes/discs.png testdata/silhouettes/blocks.png -o "$here/discs_blocks_png.json"
+# A keyframe sequence of three polygons (issue 23), and the frames of the two-shape pair as
+# arap-interp wrote them before keyframes (the bytes K = 2 must keep).
+"$ct" testdata/polygons/comb.json testdata/polygons/star.json testdata/polygons/hexagon.json \
+  -o "$here/keyframes_polygons.json"
+"$build/bin/arap-interp" "$here/human_airplane_png.json" --frames 5 \
+  -o "$here/human_airplane_png.frames.json"
 # square_fan.json and bad_*.json are hand-written (bad_*: one defect each, see their names).
