@@ -24,14 +24,9 @@ while getopts "kw:h" opt; do
     *) sed -n '3,15p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
-build="${MORPHKIT_BUILD_DIR:-build}"
-[[ "$build" = /* ]] || build="$root/$build"
-bin="$build/bin"
+source "$root/scripts/lib/eval-common.sh"
 check="$build/tests/cli/cli-check"
-for t in ct-triangulate ct-refine ct-eval; do
-  [[ -x "$bin/$t" ]] || { echo "eval-glyphs: build first ($bin/$t)" >&2; exit 2; }
-done
-[[ -x "$check" ]] || { echo "eval-glyphs: build first ($check)" >&2; exit 2; }
+eval_require eval-glyphs "$bin/ct-triangulate" "$bin/ct-refine" "$bin/ct-eval" "$check"
 fonts=/usr/share/fonts/truetype/dejavu
 if [[ ! -f "$fonts/DejaVuSans.ttf" ]] || ! /usr/bin/python3 -c "import PIL" 2>/dev/null; then
   if [[ "$(id -u)" == 0 ]] && command -v apt-get >/dev/null; then
@@ -42,9 +37,8 @@ if [[ ! -f "$fonts/DejaVuSans.ttf" ]] || ! /usr/bin/python3 -c "import PIL" 2>/d
     exit 2
   fi
 fi
-if [[ -z "$work" ]]; then work="$(mktemp -d "${TMPDIR:-/tmp}/eval-glyphs.XXXXXX")"; fi
+eval_work eval-glyphs "$keep" "$work"
 mkdir -p "$work/masks"
-if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
 
 # Glyph masks: 128 x 128, white glyph on black, the glyph's ink box centred and scaled to 96 px
 # tall, thresholded at half grey. File names FONT_CODE.png (CODE: the character's code point).

@@ -40,16 +40,11 @@ while getopts "n:m:r:s:kh" opt; do
     *) sed -n '3,25p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
   esac
 done
-build="${MORPHKIT_BUILD_DIR:-build}"
-[[ "$build" = /* ]] || build="$root/$build"
-tool="$build/bin/ct-triangulate"
-bin="$build/bin"
+source "$root/scripts/lib/eval-common.sh"
+tool="$bin/ct-triangulate"
 check="$build/tests/cli/cli-check"
-for t in "$tool" "$bin/ct-refine" "$bin/ct-eval" "$bin/arap-interp" "$check"; do
-  [[ -x "$t" ]] || { echo "eval-holes: build first ($t)" >&2; exit 2; }
-done
-work="$(mktemp -d "${TMPDIR:-/tmp}/eval-holes.XXXXXX")"
-if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
+eval_require eval-holes "$tool" "$bin/ct-refine" "$bin/ct-eval" "$bin/arap-interp" "$check"
+eval_work eval-holes "$keep"
 
 # shapes FIRST_SEED PAIRS DIR: for each pair i, candidates DIR/i_k_{p,q}.json (k = 0..19), random
 # polygons with holes as polygon JSON version 2: 1 + i % 3 holes of 3 + (i / 3 + k) % 4 vertices,

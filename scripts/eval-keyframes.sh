@@ -42,15 +42,10 @@ done
 shift $((OPTIND - 1))
 dir="${1:-$root/../shared/data/shapes/kimia99}"
 
-build="${MORPHKIT_BUILD_DIR:-build}"
-[[ "$build" = /* ]] || build="$root/$build"
-tool="$build/bin/ct-triangulate"
-if [[ ! -x "$tool" ]]; then
-  echo "eval-keyframes: $tool not found (build the ct-triangulate target first)" >&2
-  exit 2
-fi
-work="$(mktemp -d "${TMPDIR:-/tmp}/eval-keyframes.XXXXXX")"
-if ((keep == 0)); then trap 'rm -rf "$work"' EXIT; fi
+source "$root/scripts/lib/eval-common.sh"
+tool="$bin/ct-triangulate"
+eval_require eval-keyframes "$tool"
+eval_work eval-keyframes "$keep"
 
 # One row per sequence: set, name, shapes, exit code (a report when 0) -> results.tsv.
 : >"$work/results.tsv"
@@ -89,7 +84,7 @@ fi
 
 # Part 3: one row per morph: name, mode, loop, exit code, the measures -> morphs.tsv.
 : >"$work/morphs.tsv"
-interp="$build/bin/arap-interp"
+interp="$bin/arap-interp"
 smooth="$root/scripts/keyframe-smoothness.py"
 eps=1e-4
 if [[ -x "$interp" && -d "$dir" ]]; then
