@@ -44,8 +44,9 @@ struct ArapFrameSolver::Impl {
   /// sliver of their prescribed shape for a small ratio > 0.
   std::vector<int> squeezed(const Eigen::VectorXd& map_dets, const Points2& V, double ratio) const;
   /// Solves eq. 4.10 with triangle weights w into out.
-  void solve(const std::vector<Mat2>& maps, const Eigen::Matrix<double, Eigen::Dynamic, 2>& fixed_at,
-             const Eigen::VectorXd& w, const WeightedSystem& sys, Points2& out) const;
+  void solve(const std::vector<Mat2>& maps,
+             const Eigen::Matrix<double, Eigen::Dynamic, 2>& fixed_at, const Eigen::VectorXd& w,
+             const WeightedSystem& sys, Points2& out) const;
 };
 
 void ArapFrameSolver::Impl::factorise(const Eigen::VectorXd& w, WeightedSystem& out) const {
