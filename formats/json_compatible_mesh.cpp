@@ -12,14 +12,13 @@
 #include "formats/format_error.h"
 #include "formats/format_number.h"
 #include "formats/json_checker.h"
+#include "formats/json_index_loop.h"
 #include "formats/json_triangle_layers.h"
 
 namespace morphkit {
 namespace {
 
 using Json = JsonChecker::Json;
-
-constexpr int kIndicesPerLine = 16;
 
 std::string quoted(const std::string& s) {
   return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -87,17 +86,6 @@ void write_side(std::ostream& out, const char* key, const std::string& indent, c
   out << "\n" << indent << "}";
 }
 
-void write_loop(std::ostream& out, const std::vector<int>& loop, const char* indent) {
-  out << "[";
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    out << (i == 0                     ? "\n"
-            : i % kIndicesPerLine == 0 ? ",\n"
-                                       : ", ")
-        << (i % kIndicesPerLine == 0 ? std::string(indent) + "  " : std::string()) << loop[i];
-  }
-  out << (loop.empty() ? std::string("]") : "\n" + std::string(indent) + "]");
-}
-
 void write_triangles(std::ostream& out, const Triangles& F) {
   out << "  \"triangles\": [";
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -115,13 +103,13 @@ struct PartLoops {
 // "boundary" and any "holes" at `indent`, without the enclosing braces.
 void write_part_loops(std::ostream& out, const PartLoops& part, const std::string& indent) {
   out << indent << "\"boundary\": ";
-  write_loop(out, part.boundary, indent.c_str());
+  write_index_loop(out, part.boundary, indent);
   if (!part.holes.empty()) {
     out << ",\n" << indent << "\"holes\": [";
     const std::string inner = indent + "  ";
     for (std::size_t k = 0; k < part.holes.size(); ++k) {
       out << (k ? ",\n" : "\n") << inner;
-      write_loop(out, part.holes[k], inner.c_str());
+      write_index_loop(out, part.holes[k], inner);
     }
     out << "\n" << indent << "]";
   }
@@ -159,17 +147,6 @@ std::vector<PartLoops> part_loops(const CompatibleMesh& mesh) {
   for (const MeshComponent& c : mesh_components(mesh)) {
     out.push_back({loops[static_cast<std::size_t>(c.outer)], {}});
     for (const int h : c.holes) out.back().holes.push_back(loops[static_cast<std::size_t>(h)]);
-  }
-  return out;
-}
-
-std::vector<int> read_loop(const JsonChecker& check, const Json& v, const std::string& at,
-                           long long n) {
-  const Json& loop = check.array(v, at);
-  if (loop.size() < 3) check.fail(at, "fewer than 3 vertices");
-  std::vector<int> out;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    out.push_back(check.integer(loop[i], JsonChecker::index(at, i), 0, n - 1));
   }
   return out;
 }
@@ -241,14 +218,14 @@ KeyframeMesh read_any(const JsonChecker& check, const Json& root, int version,
           check.integer(abc[static_cast<std::size_t>(k)], JsonChecker::index(at, k), 0, n - 1);
     }
   }
-  mesh.boundary = read_loop(check, check.member(root, "", "boundary"), "boundary", n);
+  mesh.boundary = read_index_loop(check, check.member(root, "", "boundary"), "boundary", n);
   const auto read_holes = [&](const Json& object, const std::string& path) {
     if (const Json* holes = check.optional_member(object, "holes")) {
       const std::string at = JsonChecker::field(path, "holes");
       if (version < 2) check.fail(at, "holes need \"version\": 2");
       check.array(*holes, at);
       for (std::size_t k = 0; k < holes->size(); ++k) {
-        mesh.holes.push_back(read_loop(check, (*holes)[k], JsonChecker::index(at, k), n));
+        mesh.holes.push_back(read_index_loop(check, (*holes)[k], JsonChecker::index(at, k), n));
       }
     }
   };
@@ -262,8 +239,8 @@ KeyframeMesh read_any(const JsonChecker& check, const Json& root, int version,
     for (std::size_t k = 0; k < components->size(); ++k) {
       const std::string at = JsonChecker::index("components", k);
       const Json& part = check.object((*components)[k], at);
-      mesh.holes.push_back(read_loop(check, check.member(part, at, "boundary"),
-                                     JsonChecker::field(at, "boundary"), n));
+      mesh.holes.push_back(read_index_loop(check, check.member(part, at, "boundary"),
+                                           JsonChecker::field(at, "boundary"), n));
       read_holes(part, at);
     }
   }
