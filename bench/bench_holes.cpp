@@ -12,6 +12,7 @@
 #include <exception>
 
 #include "bench/bench_random.h"
+#include "bench/bench_refine.h"
 #include "core/refinement/compatible_refinement.h"
 #include "core/triangulation/compatible_triangulation_with_holes.h"
 #include "core/triangulation/mesh_quality.h"
@@ -73,15 +74,7 @@ void BM_two_holes_refine(benchmark::State& state) {
   const morphkit::CompatibleMesh mesh =
       morphkit::compatible_triangulation_with_holes(source(), target());
   morphkit::CompatibleRefinementResult result;
-  for (auto _ : state) {
-    try {
-      result = morphkit::refine_compatible_mesh(mesh);
-    } catch (const std::exception& e) {
-      state.SkipWithError(e.what());
-      return;
-    }
-    benchmark::DoNotOptimize(result.mesh.triangles.data());
-  }
+  if (!morphkit::bench::refine_each_iteration(state, mesh, &result)) return;
   report(state, result.mesh);
   state.counters["target_met"] = result.target_met ? 1 : 0;
 }

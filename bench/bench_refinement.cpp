@@ -15,6 +15,7 @@
 #include "core/triangulation/mesh_quality.h"
 
 #include "bench/bench_random.h"
+#include "bench/bench_refine.h"
 
 namespace {
 
@@ -42,15 +43,7 @@ void refine(benchmark::State& state) {
   const morphkit::CompatibleMesh mesh =
       morphkit::compatible_triangulation(blob(n, 1000 + n), blob(n, 2000 + n));
   morphkit::CompatibleRefinementResult result;
-  for (auto _ : state) {
-    try {
-      result = morphkit::refine_compatible_mesh(mesh);
-    } catch (const std::exception& e) {
-      state.SkipWithError(e.what());
-      return;
-    }
-    benchmark::DoNotOptimize(result.mesh.source.data());
-  }
+  if (!morphkit::bench::refine_each_iteration(state, mesh, &result)) return;
   const morphkit::MeshQuality before = morphkit::mesh_quality(mesh);
   const morphkit::MeshQuality after = morphkit::mesh_quality(result.mesh);
   state.counters["steiner_before"] = before.steiner_points;

@@ -29,8 +29,7 @@ TEST_CASE("json index loop: 16 indices per line, read back as written", "[format
   CHECK(empty.str() == "[]");
 }
 
-TEST_CASE("json index loop: the reader refuses short loops and indices out of range",
-          "[formats]") {
+TEST_CASE("json index loop: the reader refuses short loops and indices out of range", "[formats]") {
   const JsonChecker check("m.json");
   const auto message = [&](const char* text, long long n) {
     return format_error_message(
