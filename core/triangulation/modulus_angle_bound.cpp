@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/geometry/pi.h"
+#include "core/triangulation/mesh_components.h"
 
 namespace morphkit {
 namespace {
@@ -131,10 +132,17 @@ double conductance(const Eigen::MatrixXd& S, int p0, int p1, int p2, int p3) {
 }  // namespace
 
 ModulusAngleBound modulus_angle_bound(const CompatibleMesh& mesh) {
-  if (!mesh.holes.empty())
+  if (!mesh.holes.empty()) {
+    const std::vector<MeshComponent> parts = mesh_components(mesh);
+    std::size_t holes = 0;
+    for (const MeshComponent& part : parts) holes += part.holes.size();
+    const auto count = [](std::size_t k, const char* one, const char* many) {
+      return std::to_string(k) + " " + (k == 1 ? one : many);
+    };
     throw InvalidInput("modulus bound: simply-connected meshes only (this one has " +
-                       std::to_string(mesh.holes.size()) +
-                       (mesh.holes.size() == 1 ? " hole)" : " holes)"));
+                       (parts.size() > 1 ? count(parts.size(), "part", "parts") + ", " : "") +
+                       count(holes, "hole", "holes") + ")");
+  }
   const int n = mesh.num_input_vertices;
   if (n > kMaxInputVertices)
     throw InvalidInput("modulus bound: " + std::to_string(n) + " input vertices (at most " +

@@ -14,6 +14,7 @@
 #include "core/refinement/subdivide_compatible_mesh.h"
 #include "core/triangulation/check_helpers.h"
 #include "core/triangulation/compatible_triangulation.h"
+#include "core/triangulation/compatible_triangulation_of_parts.h"
 #include "core/triangulation/mesh_quality.h"
 #include "support/test_polygons.h"
 
@@ -111,6 +112,22 @@ TEST_CASE("modulus_angle_bound: bad input throws InvalidInput") {
   bad = m;
   bad.boundary.erase(std::find(bad.boundary.begin(), bad.boundary.end(), 2));
   CHECK_THROWS_AS(modulus_angle_bound(bad), morphkit::InvalidInput);
+}
+
+TEST_CASE("modulus_angle_bound: a mesh of several parts is refused, naming parts and holes") {
+  morphkit::Points2 a(4, 2), b(4, 2), hole(4, 2);
+  a << 0, 0, 2, 0, 2, 2, 0, 2;
+  b << 4, 0, 8, 0, 8, 4, 4, 4;
+  hole << 5, 1, 5, 3, 7, 3, 7, 1;  // clockwise, inside b
+  const CompatibleMesh two =
+      morphkit::compatible_triangulation_of_parts({{a, {}}, {b, {}}}, {{a, {}}, {b, {}}});
+  CHECK_THROWS_WITH(
+      modulus_angle_bound(two),
+      Catch::Contains("simply-connected meshes only (this one has 2 parts, 0 holes)"));
+  const CompatibleMesh with_hole =
+      morphkit::compatible_triangulation_of_parts({{a, {}}, {b, {hole}}}, {{a, {}}, {b, {hole}}});
+  CHECK_THROWS_WITH(modulus_angle_bound(with_hole),
+                    Catch::Contains("(this one has 2 parts, 1 hole)"));
 }
 
 }  // namespace
