@@ -60,15 +60,16 @@ bool keeps(const std::array<double, 2>& angles, const std::array<double, 2>& flo
   return angles[0] >= floor[0] && angles[1] >= floor[1];
 }
 
-// Lifts the angles around w of each mesh of `trial` (a copy of `before` after a removal) that
-// is below its floor by a joint move of the vertices near w (RefinementSmoother::
-// polish_interior() on that region).
-void polish_near(const RefinementMesh& before, RefinementMesh& trial, int w,
+// Lifts the angles around w of each mesh of `trial` whose changed triangles' smallest angle
+// (`lowest`, per mesh) is below its floor by a joint move of the vertices near w
+// (RefinementSmoother::polish_interior() on that region; a move in one mesh leaves the other's
+// angles as they are).
+void polish_near(RefinementMesh& trial, int w, const std::array<double, 2>& lowest,
                  const std::array<double, 2>& floor) {
   const std::vector<int> region = rings_around(trial, w, kPolishRings);
   RefinementSmoother smoother(trial);
   for (int side = 0; side < 2; ++side)
-    if (changed_min_angles(before, trial)[side] < floor[side])
+    if (lowest[side] < floor[side])
       smoother.polish_interior(side, std::min(floor[side] + kPolishMargin, 59.99), &region);
 }
 
@@ -114,8 +115,12 @@ CoarseningResult coarsen_compatible_mesh(RefinementMesh& mesh, const std::array<
           w = trial.try_collapse_keeping(v, u, {kSlack * floor[0], kSlack * floor[1]}, max_edge);
           if (w < 0) continue;
           RefinementSmoother(trial).improve_around(w, &flips, &moves);
-          if (!keeps(changed_min_angles(mesh, trial), floor)) polish_near(mesh, trial, w, floor);
-          if (!keeps(changed_min_angles(mesh, trial), floor)) continue;
+          std::array<double, 2> lowest = changed_min_angles(mesh, trial);
+          if (!keeps(lowest, floor)) {
+            polish_near(trial, w, lowest, floor);
+            lowest = changed_min_angles(mesh, trial);
+          }
+          if (!keeps(lowest, floor)) continue;
           if (max_edge > 0.0 && trial.longest_edge() > max_edge) continue;  // flips, moves
           mesh = std::move(trial);
         }
